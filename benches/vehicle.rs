@@ -49,7 +49,10 @@ fn run(label: &str, settings: &[(&str, Value)], seconds: f64, step: f64) {
         max_y = max_y.max(values.real(y).abs());
     }
     let wall = t1.elapsed().as_secs_f64();
-    println!("{label:<44} {seconds:>6.1} s  wall {wall:>7.3} s  RTF {:>7.1}  {:>7.1} µs/step  init {:>6.0} ms  max |y1| {:.3} mm", seconds / wall, wall / n as f64 * 1e6, init * 1e3, max_y * 1e3);
+    let work = model.solver_statistics().map_or(String::new(), |s| {
+        format!("  per step: {:.2} evaluations, {:.2} internal steps, {} rejected, {} Jacobians", s.evaluations as f64 / n as f64, s.steps as f64 / n as f64, s.rejected, s.jacobians)
+    });
+    println!("{label:<44} {seconds:>6.1} s  wall {wall:>7.3} s  RTF {:>7.1}  {:>7.1} µs/step  init {:>6.0} ms  max |y1| {:.3} mm{work}", seconds / wall, wall / n as f64 * 1e6, init * 1e3, max_y * 1e3);
 }
 
 /// The cost of one evaluation of the vehicle's equations (the integrator's unit of work).
@@ -64,7 +67,7 @@ fn evaluation_cost() {
         x[k] += 1e-4 * (k as f64).sin();
     }
     let inputs = Inputs::rolling(30.0, v.wheelsets.len());
-    let n = 20_000;
+    let n: usize = std::env::var("RAILFMU_BENCH_EVALUATIONS").ok().and_then(|s| s.parse().ok()).unwrap_or(20_000);
     let t = Instant::now();
     for _ in 0..n {
         std::hint::black_box(v.evaluate(std::hint::black_box(&x), &inputs).expect("evaluates"));
@@ -106,8 +109,14 @@ fn memory() {
 }
 
 fn main() {
-    memory();
-    evaluation_cost();
+    // A filtered run profiles its scenarios alone.
+    let filter = std::env::var("RAILFMU_BENCH_FILTER").ok();
+    if filter.is_none() {
+        memory();
+    }
+    if filter.as_deref().is_none_or(|f| "evaluation".contains(f)) {
+        evaluation_cost();
+    }
     let seconds: f64 = std::env::var("RAILFMU_BENCH_SECONDS").ok().and_then(|s| s.parse().ok()).unwrap_or(5.0);
     println!("RailVehicle step benchmark (Model interface, 1 ms communication steps, single thread)");
     let s = |x: &str| Value::String(x.into());

@@ -393,17 +393,28 @@ impl Derived {
     }
 }
 
-/// The equations as the integrator sees them, in the chosen formulation.
+/// The equations as the integrator sees them, in the chosen formulation. The latest
+/// evaluation is kept: the one at the last Newton iterate of a step serves the step's
+/// check and the outputs, within the Newton tolerance of the accepted state, which
+/// saves an evaluation per step.
 struct System<'a> {
     derived: &'a Derived,
     inputs: &'a Inputs,
+    latest: std::cell::RefCell<Option<(DVector<f64>, Evaluation)>>,
 }
 
 impl crate::solver::OdeSystem<Dyn> for System<'_> {
     fn rhs(&self, x: &DVector<f64>) -> DVector<f64> {
         match self.derived.evaluate(x, self.inputs) {
-            Ok(e) => e.dx,
-            Err(_) => DVector::from_element(x.len(), f64::NAN),
+            Ok(e) => {
+                let dx = e.dx.clone();
+                *self.latest.borrow_mut() = Some((x.clone(), e));
+                dx
+            }
+            Err(_) => {
+                *self.latest.borrow_mut() = None;
+                DVector::from_element(x.len(), f64::NAN)
+            }
         }
     }
 }
@@ -424,10 +435,18 @@ pub struct RailVehicle {
     lift_start: Vec<Option<f64>>,
     /// The evaluation at `x` for these inputs (derived: the check of the last accepted
     /// state made it, and the outputs need the same).
-    last: Option<(Inputs, Evaluation)>,
+    /// The evaluation the outputs come from, with its inputs and the state it was made
+    /// at (the last Newton iterate of the step: serialized, so that a restored state
+    /// reports the same outputs bit for bit).
+    last: Option<(Inputs, DVector<f64>, Evaluation)>,
 }
 
 impl RailVehicle {
+    /// The integrator's work so far (for benchmarks and diagnostics).
+    pub fn solver_statistics(&self) -> Option<crate::solver::Statistics> {
+        self.solver.as_ref().map(|s| s.statistics())
+    }
+
     fn parameter_values(values: &Values) -> Vec<Value> {
         declare().0.iter().filter(|v| v.causality == railfmu_fmi::Causality::Parameter).filter_map(|v| values.get(v.value_reference).cloned()).collect()
     }
@@ -626,7 +645,7 @@ impl Model for RailVehicle {
         self.yq_means = vec![SlidingMean::new(YQ_WINDOW, YQ_SPACING); 2 * v.wheelsets.len()];
         self.lift_start = vec![None; 2 * v.wheelsets.len()];
         record_yq(&mut self.yq_means, v, &e);
-        self.last = Some((inputs.clone(), e));
+        self.last = Some((inputs.clone(), x.clone(), e));
         self.x = x;
         self.jacobian_speed = speed;
         self.last_inputs = inputs;
@@ -657,7 +676,7 @@ impl Model for RailVehicle {
             self.jacobian_speed = speed;
         }
         let settings = Settings { rtol: ctx.tolerance.unwrap_or(DEFAULT_TOLERANCE), max_step: d.max_step, min_step: (h / MAX_STEPS_PER_CALL).max(1e-10) };
-        let system = System { derived: d, inputs: &inputs };
+        let system = System { derived: d, inputs: &inputs, latest: Default::default() };
         let mut x = self.x.clone();
         let mut time = t;
         let limit_y = d.limit_y;
@@ -666,7 +685,10 @@ impl Model for RailVehicle {
         let lifts = std::cell::RefCell::new(self.lift_start.clone());
         let lift_distance = d.lift_time * speed.abs().max(crate::dynamics::wheelset::MIN_ROLLING_SPEED);
         let check = |x: &DVector<f64>| -> Result<(), String> {
-            let e = d.evaluate(x, &inputs)?;
+            let (at, e) = match system.latest.take() {
+                Some(l) => l,
+                None => (x.clone(), d.evaluate(x, &inputs)?),
+            };
             v.check(&e)?;
             for (w, c) in v.wheelsets.iter().zip(&e.contacts) {
                 if c.y_rail.abs() > limit_y {
@@ -699,7 +721,7 @@ impl Model for RailVehicle {
             }
             *lifts.borrow_mut() = starts;
             record_yq(&mut means.borrow_mut(), v, &e);
-            *last.borrow_mut() = Some(e);
+            *last.borrow_mut() = Some((at, e));
             Ok(())
         };
         // The embedding's relative velocities take the jumps of the track frames' rate
@@ -725,7 +747,7 @@ impl Model for RailVehicle {
         self.x = x;
         self.yq_means = means.into_inner();
         self.last = match (&outcome, last.into_inner()) {
-            (Ok(()), Some(e)) => Some((inputs, e)),
+            (Ok(()), Some((at, e))) => Some((inputs, at, e)),
             _ => None,
         };
         super::step_outcome(outcome, time)
@@ -735,7 +757,7 @@ impl Model for RailVehicle {
         let Some(d) = self.derived.as_ref() else { return };
         let inputs = self.inputs(values, d, &self.x);
         match &self.last {
-            Some((i, e)) if *i == inputs => write_outputs(&self.refs, d, e, &inputs, &self.yq_means, values),
+            Some((i, _, e)) if *i == inputs => write_outputs(&self.refs, d, e, &inputs, &self.yq_means, values),
             _ => {
                 if let Ok(e) = d.evaluate(&self.x, &inputs) {
                     write_outputs(&self.refs, d, &e, &inputs, &self.yq_means, values);
@@ -765,6 +787,10 @@ impl Model for RailVehicle {
             w.f64s(&m.to_vec());
         }
         w.f64s(&self.lift_start.iter().map(|s| s.unwrap_or(f64::NAN)).collect::<Vec<_>>());
+        w.bool(self.last.is_some());
+        if let Some((_, at, _)) = &self.last {
+            w.f64s(at.as_slice());
+        }
     }
 
     fn read_state(&mut self, r: &mut StateReader, ctx: &Context, values: &Values) -> Result<(), String> {
@@ -831,6 +857,15 @@ impl Model for RailVehicle {
         self.lift_start = lifts.into_iter().map(|s| (!s.is_nan()).then_some(s)).collect();
         self.delay = DelayLine { samples };
         self.last = None;
+        if r.bool()? {
+            let mut at = DVector::zeros(d.state_len());
+            r.f64s_into(at.as_mut_slice())?;
+            if !at.iter().all(|c| c.is_finite()) {
+                return Err("the FMU state holds an output state that is not finite".into());
+            }
+            let e = d.evaluate(&at, &self.last_inputs).map_err(|e| format!("the FMU state's outputs cannot be evaluated: {e}"))?;
+            self.last = Some((self.last_inputs.clone(), at, e));
+        }
         self.derived = Some(d);
         Ok(())
     }

@@ -2,7 +2,7 @@
 
 mod tr_bdf2;
 
-pub use tr_bdf2::{Settings, StepFailure, TrBdf2};
+pub use tr_bdf2::{Settings, Statistics, StepFailure, TrBdf2};
 
 use nalgebra::allocator::Allocator;
 use nalgebra::{DefaultAllocator, Dim, OVector};

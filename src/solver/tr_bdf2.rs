@@ -27,6 +27,9 @@ const W: f64 = SQRT2 / 4.0;
 const BHAT: [f64; 3] = [(1.0 - W) / 3.0, (3.0 * W + 1.0) / 3.0, D / 3.0];
 const B: [f64; 3] = [W, W, D];
 const MAX_NEWTON: usize = 7;
+/// Newton stops when the estimated remaining error θ/(1−θ)·‖Δ‖ is below this
+/// fraction of the tolerance (Hairer & Wanner, Solving ODEs II, §IV.8, κ).
+const KAPPA: f64 = 0.03;
 
 /// Tunable settings of the integrator.
 #[derive(Clone, Copy, Debug)]
@@ -70,6 +73,26 @@ where
     fsal: Option<OVector<f64, Dm>>,
     /// LU factors of I − h d J for `lu_hd` (derived data, not serialized).
     lu: Option<(f64, Lu<Dm>)>,
+    /// The contraction rate θ of the last Newton solve that measured one: with it a
+    /// first correction already small enough ends the iteration after one evaluation
+    /// (Hairer & Wanner §IV.8). It relaxes towards 1 at every solve that does not
+    /// measure it, so that a stale estimate soon forces a second iteration.
+    theta: f64,
+    /// Work done so far (diagnostics, not part of the state).
+    stats: Statistics,
+}
+
+/// What the integrator has done since it was made or restored.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Statistics {
+    /// Evaluations of the right-hand side (those of the Jacobians included).
+    pub evaluations: u64,
+    /// Accepted steps.
+    pub steps: u64,
+    /// Steps rejected by the error estimate or a failed Newton solve.
+    pub rejected: u64,
+    /// Finite-difference Jacobians.
+    pub jacobians: u64,
 }
 
 /// LU factorisation with partial pivoting of a small dense matrix, eliminated by
@@ -122,24 +145,32 @@ where
         Some(Lu { m, perm })
     }
 
+    /// Forward and back substitution by columns (axpy on contiguous storage).
     fn solve(&self, b: &OVector<f64, Dm>) -> OVector<f64, Dm> {
         let n = b.len();
         let mut x = b.clone();
         for i in 0..n {
-            let mut s = b[self.perm[i]];
-            for j in 0..i {
-                s -= self.m[(i, j)] * x[j];
-            }
-            x[i] = s;
+            x[i] = b[self.perm[i]];
         }
-        for i in (0..n).rev() {
-            let mut s = x[i];
-            for j in i + 1..n {
-                s -= self.m[(i, j)] * x[j];
+        let (m, x) = (self.m.as_slice(), x.as_mut_slice());
+        for j in 0..n {
+            let xj = x[j];
+            if xj != 0.0 {
+                for (xi, l) in x[j + 1..].iter_mut().zip(&m[j * n + j + 1..(j + 1) * n]) {
+                    *xi -= l * xj;
+                }
             }
-            x[i] = s / self.m[(i, i)];
         }
-        x
+        for j in (0..n).rev() {
+            x[j] /= m[j * n + j];
+            let xj = x[j];
+            if xj != 0.0 {
+                for (xi, u) in x[..j].iter_mut().zip(&m[j * n..j * n + j]) {
+                    *xi -= u * xj;
+                }
+            }
+        }
+        OVector::from_column_slice_generic(self.m.shape_generic().0, nalgebra::Const::<1>, x)
     }
 }
 
@@ -149,7 +180,12 @@ where
 {
     pub fn new(scale: OVector<f64, Dm>, h0: f64) -> Self {
         let (rows, _) = scale.shape_generic();
-        TrBdf2 { h: h0, jac: OMatrix::zeros_generic(rows, rows), jac_valid: false, scale, fsal: None, lu: None }
+        TrBdf2 { h: h0, jac: OMatrix::zeros_generic(rows, rows), jac_valid: false, scale, fsal: None, lu: None, theta: 1.0, stats: Statistics::default() }
+    }
+
+    /// The work done since the integrator was made or restored.
+    pub fn statistics(&self) -> Statistics {
+        self.stats
     }
 
     /// Forgets f(x) of the current state (the inputs changed).
@@ -166,6 +202,7 @@ where
     pub fn write(&self, w: &mut StateWriter) {
         w.f64(self.h);
         w.bool(self.jac_valid);
+        w.f64(self.theta);
         w.f64s(self.jac.as_slice());
         w.bool(self.fsal.is_some());
         if let Some(f) = &self.fsal {
@@ -180,6 +217,10 @@ where
             return Err(format!("integrator step {} s in the state is not a positive number", s.h));
         }
         s.jac_valid = r.bool()?;
+        s.theta = r.f64()?;
+        if !(0.0..=1.0).contains(&s.theta) {
+            return Err(format!("Newton contraction rate {} in the state is outside [0, 1]", s.theta));
+        }
         r.f64s_into(s.jac.as_mut_slice())?;
         if r.bool()? {
             let mut f = s.scale.clone();
@@ -192,6 +233,8 @@ where
     /// Forward differences about f(x) itself: the reused stage derivative differs from
     /// f(x) by the Newton residual over h·d, which the division by δ would amplify.
     fn update_jacobian<S: OdeSystem<Dm>>(&mut self, sys: &S, x: &OVector<f64, Dm>) {
+        self.stats.jacobians += 1;
+        self.stats.evaluations += x.len() as u64 + 1;
         let f0 = sys.rhs(x);
         for j in 0..x.len() {
             let delta = 1e-7 * x[j].abs().max(self.scale[j]);
@@ -202,6 +245,8 @@ where
         }
         self.jac_valid = true;
         self.lu = None;
+        // A new Jacobian: its contraction rate is unknown.
+        self.theta = 1.0;
     }
 
     fn factor(&mut self, hd: f64) -> bool {
@@ -233,7 +278,7 @@ where
     /// Solves Y − h d f(Y) = psi by simplified Newton from `y`; returns the iterate and
     /// the convergence rate, or None when it diverges.
     fn newton<S: OdeSystem<Dm>>(
-        &self,
+        &mut self,
         sys: &S,
         psi: &OVector<f64, Dm>,
         mut y: OVector<f64, Dm>,
@@ -242,8 +287,12 @@ where
         rtol: f64,
     ) -> Option<(OVector<f64, Dm>, f64)> {
         let mut prev = f64::INFINITY;
-        let mut rate: f64 = 0.0;
+        // The rate remembered from earlier solves, relaxed towards 1 (Hairer's
+        // faccon = max(faccon, uround)^0.8).
+        let mut rate: f64 = self.theta.max(1e-4).powf(0.8).min(0.9);
+        self.theta = rate;
         for it in 0..MAX_NEWTON {
+            self.stats.evaluations += 1;
             let g = &y - sys.rhs(&y) * hd - psi;
             let dy = self.solve(&(-g));
             y += &dy;
@@ -256,11 +305,13 @@ where
                 if rate > 0.9 {
                     return None;
                 }
+                self.theta = rate;
             }
             // Converged when the remaining error, estimated from the contraction rate,
             // is a small fraction of the tolerance.
-            if n < 1e-12 || (it > 0 && rate / (1.0 - rate) * n < 0.03) || n < 1e-3 {
-                return Some((y, rate));
+            if n < 1e-3 || rate / (1.0 - rate) * n < KAPPA {
+                // Only a measured rate may ask for a new Jacobian.
+                return Some((y, if it > 0 { rate } else { 0.0 }));
             }
             prev = n;
         }
@@ -283,7 +334,10 @@ where
         let rtol = settings.rtol;
         let mut k1 = match self.fsal.take() {
             Some(k) => k,
-            None => sys.rhs(x),
+            None => {
+                self.stats.evaluations += 1;
+                sys.rhs(x)
+            }
         };
         if !k1.iter().all(|v| v.is_finite()) {
             return Err(StepFailure::NotFinite { t: *t });
@@ -326,6 +380,7 @@ where
                 self.newton(sys, &psi3, guess, hd, x, rtol).map(|(y3, r3)| (k2, y3, psi3, r2.max(r3)))
             });
             let Some((k2, y3, psi3, rate)) = stage else {
+                self.stats.rejected += 1;
                 // Newton failed: refresh the Jacobian first, then shrink the step.
                 if !fresh_jac {
                     self.update_jacobian(sys, x);
@@ -348,10 +403,12 @@ where
             }
             let factor = if err == 0.0 { 5.0 } else { (0.9 / err.cbrt()).clamp(0.2, 5.0) };
             if err > 1.0 {
+                self.stats.rejected += 1;
                 self.h = h * factor.min(0.9);
                 continue;
             }
             check(&y3).map_err(|reason| StepFailure::Invalid { t: *t + h, reason })?;
+            self.stats.steps += 1;
             *x = y3;
             *t = if h == remaining { t_end } else { *t + h };
             k1 = k3;
