@@ -125,6 +125,8 @@ fn main() {
     run("  linear creep, init.y = 3 mm", &[("init.y", Value::Real(0.003)), ("creep.law", s("linear"))], seconds, 1e-3);
     run("  FASTSIM, init.y = 3 mm", &[("init.y", Value::Real(0.003)), ("creep.law", s("fastsim"))], seconds, 1e-3);
     run("  R = 1200 m, h = 150 mm, 40 m/s", &[("track.radius", Value::Real(1200.0)), ("track.superelevation", Value::Real(0.15)), ("speed", Value::Real(40.0))], seconds, 1e-3);
+    run("  ECF, init.y = 3 mm", &[("init.y", Value::Real(0.003)), ("contact.formulation", s("ECF"))], seconds, 1e-3);
+    run("  ECF-online, init.y = 3 mm", &[("init.y", Value::Real(0.003)), ("contact.formulation", s("ECF-online"))], seconds, 1e-3);
     run("  augmented, init.y = 3 mm", &[("init.y", Value::Real(0.003)), ("formulation", s("augmented"))], seconds, 1e-3);
     run("  ERRI-low irregularities", &[("track.irregularities", s("ERRI-low:seed=5"))], seconds, 1e-3);
     run("  augmented, ERRI-low irregularities", &[("track.irregularities", s("ERRI-low:seed=5")), ("formulation", s("augmented"))], seconds, 1e-3);

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="RailVehicle" guid="{82d6cc78-8710-7ce7-6965-cb42d8716e88}" description="Full railway vehicle (carbody, bogies, wheelsets, suspensions from a vehicle file; Manchester benchmark vehicle 1 by default) on real wheel/rail profiles, in trajectory coordinates by the embedding technique (Shabana)" author="railfmu" version="0.1.0" generationTool="railfmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="RailVehicle" guid="{11da4513-0a72-eade-9a01-067b392ea837}" description="Full railway vehicle (carbody, bogies, wheelsets, suspensions from a vehicle file; Manchester benchmark vehicle 1 by default) on real wheel/rail profiles, in trajectory coordinates by the embedding technique (Shabana)" author="railfmu" version="0.1.0" generationTool="railfmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="RailVehicle" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -261,770 +261,773 @@
       <Real declaredType="Ratio" unit="1" min="0" max="1" start="0.05"/>
     </ScalarVariable>
     <!-- index 41 -->
-    <ScalarVariable name="creep.law" valueReference="40" description="Creep force law: linear (Kalker), she (Shen-Hedrick-Elkins), polach, fastsim" causality="parameter" variability="fixed" initial="exact">
-      <String start="polach"/>
+    <ScalarVariable name="contact.formulation" valueReference="40" description="Wheel/rail contact of real profiles: CCF (constraint: the contact table over y, z and roll of each wheelset fixed by it), ECF (elastic: z and roll free, Hertz penetration of every contact point with Hunt-Crossley damping, separation allowed; the ECF table over y and roll, the online search beyond it) or ECF-online (elastic, always the online search); formulation = embedding" causality="parameter" variability="fixed" initial="exact">
+      <String start="CCF"/>
     </ScalarVariable>
     <!-- index 42 -->
-    <ScalarVariable name="friction.mu" valueReference="41" description="Coefficient of friction" causality="parameter" variability="fixed" initial="exact">
-      <Real declaredType="Ratio" unit="1" min="0" max="2" start="0.36"/>
+    <ScalarVariable name="creep.law" valueReference="41" description="Creep force law: linear (Kalker), she (Shen-Hedrick-Elkins), polach, fastsim" causality="parameter" variability="fixed" initial="exact">
+      <String start="polach"/>
     </ScalarVariable>
     <!-- index 43 -->
-    <ScalarVariable name="material.E" valueReference="42" description="Young&apos;s modulus of wheel and rail steel" causality="parameter" variability="fixed" initial="exact">
-      <Real declaredType="Pressure" unit="Pa" displayUnit="MPa" min="1000000000" max="10000000000000" start="210000000000"/>
+    <ScalarVariable name="friction.mu" valueReference="42" description="Coefficient of friction" causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="Ratio" unit="1" min="0" max="2" start="0.36"/>
     </ScalarVariable>
     <!-- index 44 -->
-    <ScalarVariable name="material.nu" valueReference="43" description="Poisson&apos;s ratio of wheel and rail steel" causality="parameter" variability="fixed" initial="exact">
-      <Real declaredType="Ratio" unit="1" min="0" max="0.5" start="0.28"/>
+    <ScalarVariable name="material.E" valueReference="43" description="Young&apos;s modulus of wheel and rail steel" causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="Pressure" unit="Pa" displayUnit="MPa" min="1000000000" max="10000000000000" start="210000000000"/>
     </ScalarVariable>
     <!-- index 45 -->
-    <ScalarVariable name="init.y" valueReference="44" description="Initial lateral displacement of every wheelset and bogie (a disturbed start)" causality="parameter" variability="fixed" initial="exact">
-      <Real declaredType="Length" unit="m" displayUnit="mm" min="-0.02" max="0.02" start="0"/>
+    <ScalarVariable name="material.nu" valueReference="44" description="Poisson&apos;s ratio of wheel and rail steel" causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="Ratio" unit="1" min="0" max="0.5" start="0.28"/>
     </ScalarVariable>
     <!-- index 46 -->
-    <ScalarVariable name="init.yaw" valueReference="45" description="Initial yaw of every wheelset" causality="parameter" variability="fixed" initial="exact">
-      <Real declaredType="Angle" unit="rad" min="-0.05" max="0.05" start="0"/>
+    <ScalarVariable name="init.y" valueReference="45" description="Initial lateral displacement of every wheelset and bogie (a disturbed start)" causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="Length" unit="m" displayUnit="mm" min="-0.02" max="0.02" start="0"/>
     </ScalarVariable>
     <!-- index 47 -->
-    <ScalarVariable name="init.s" valueReference="46" description="Initial station of the vehicle&apos;s reference point along the track" causality="parameter" variability="fixed" initial="exact">
-      <Real declaredType="Length" unit="m" displayUnit="mm" min="0" max="10000000" start="20"/>
+    <ScalarVariable name="init.yaw" valueReference="46" description="Initial yaw of every wheelset" causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="Angle" unit="rad" min="-0.05" max="0.05" start="0"/>
     </ScalarVariable>
     <!-- index 48 -->
-    <ScalarVariable name="limit.y" valueReference="47" description="Half range of the contact table in lateral displacement; beyond it the flange climbs and the step ends with fmi2Discard" causality="parameter" variability="fixed" initial="exact">
-      <Real declaredType="Length" unit="m" displayUnit="mm" min="0.002" max="0.05" start="0.015"/>
+    <ScalarVariable name="init.s" valueReference="47" description="Initial station of the vehicle&apos;s reference point along the track" causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="Length" unit="m" displayUnit="mm" min="0" max="10000000" start="20"/>
     </ScalarVariable>
     <!-- index 49 -->
-    <ScalarVariable name="limit.lift_time" valueReference="48" description="A wheel whose normal force stays non-positive (lifting) for longer than this ends the step with fmi2Discard (derailment)" causality="parameter" variability="fixed" initial="exact">
-      <Real declaredType="Time" unit="s" min="0.0001" max="10" start="0.05"/>
+    <ScalarVariable name="limit.y" valueReference="48" description="Half range of the contact table in lateral displacement; beyond it the flange climbs and the step ends with fmi2Discard" causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="Length" unit="m" displayUnit="mm" min="0.002" max="0.05" start="0.015"/>
     </ScalarVariable>
     <!-- index 50 -->
-    <ScalarVariable name="solver.max_step" valueReference="49" description="Largest internal integration step" causality="parameter" variability="fixed" initial="exact">
-      <Real declaredType="Time" unit="s" min="1e-6" max="1" start="0.01"/>
+    <ScalarVariable name="limit.lift_time" valueReference="49" description="A wheel whose normal force stays non-positive (lifting) for longer than this ends the step with fmi2Discard (derailment)" causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="Time" unit="s" min="0.0001" max="10" start="0.05"/>
     </ScalarVariable>
     <!-- index 51 -->
-    <ScalarVariable name="derailment.flange_angle" valueReference="50" description="Flange angle of the wheel profile on its rail (largest contact angle of the contact table), for Nadal&apos;s limit" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real declaredType="Angle" unit="rad"/>
+    <ScalarVariable name="solver.max_step" valueReference="50" description="Largest internal integration step" causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="Time" unit="s" min="1e-6" max="1" start="0.01"/>
     </ScalarVariable>
     <!-- index 52 -->
-    <ScalarVariable name="contact.a" valueReference="51" description="Contact ellipse semi-axis along the rolling direction of the centred wheelset 1 under its static load" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real declaredType="Length" unit="m" displayUnit="mm"/>
+    <ScalarVariable name="derailment.flange_angle" valueReference="51" description="Flange angle of the wheel profile on its rail (largest contact angle of the contact table), for Nadal&apos;s limit" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real declaredType="Angle" unit="rad"/>
     </ScalarVariable>
     <!-- index 53 -->
-    <ScalarVariable name="contact.b" valueReference="52" description="Contact ellipse semi-axis across the rolling direction, as contact.a" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="contact.a" valueReference="52" description="Contact ellipse semi-axis along the rolling direction of the centred wheelset 1 under its static load" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real declaredType="Length" unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- index 54 -->
-    <ScalarVariable name="creep.f11" valueReference="53" description="Kalker&apos;s longitudinal creep coefficient G a b C11 of that ellipse" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real declaredType="CreepCoefficient" unit="N" displayUnit="MN"/>
+    <ScalarVariable name="contact.b" valueReference="53" description="Contact ellipse semi-axis across the rolling direction, as contact.a" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real declaredType="Length" unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- index 55 -->
-    <ScalarVariable name="creep.f22" valueReference="54" description="Kalker&apos;s lateral creep coefficient G a b C22" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="creep.f11" valueReference="54" description="Kalker&apos;s longitudinal creep coefficient G a b C11 of that ellipse" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real declaredType="CreepCoefficient" unit="N" displayUnit="MN"/>
     </ScalarVariable>
     <!-- index 56 -->
-    <ScalarVariable name="creep.f23" valueReference="55" description="Kalker&apos;s lateral/spin creep coefficient G (ab)^1.5 C23" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real declaredType="CreepMomentCoefficient" unit="N.m" displayUnit="kN.m"/>
+    <ScalarVariable name="creep.f22" valueReference="55" description="Kalker&apos;s lateral creep coefficient G a b C22" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real declaredType="CreepCoefficient" unit="N" displayUnit="MN"/>
     </ScalarVariable>
     <!-- index 57 -->
-    <ScalarVariable name="creep.f33" valueReference="56" description="Kalker&apos;s spin creep coefficient G (ab)^2 C33 [N m^2]" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="creep.f23" valueReference="56" description="Kalker&apos;s lateral/spin creep coefficient G (ab)^1.5 C23" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real declaredType="CreepMomentCoefficient" unit="N.m" displayUnit="kN.m"/>
     </ScalarVariable>
     <!-- index 58 -->
-    <ScalarVariable name="vehicle.wheelsets" valueReference="57" description="Number of wheelsets of the vehicle (outputs of further wheelsets stay zero)" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Integer/>
+    <ScalarVariable name="creep.f33" valueReference="57" description="Kalker&apos;s spin creep coefficient G (ab)^2 C33 [N m^2]" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real declaredType="CreepMomentCoefficient" unit="N.m" displayUnit="kN.m"/>
     </ScalarVariable>
     <!-- index 59 -->
-    <ScalarVariable name="wheelset[1].y" valueReference="58" description="Lateral displacement relative to the track centreline, positive to the left" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="Length" unit="m" displayUnit="mm"/>
+    <ScalarVariable name="vehicle.wheelsets" valueReference="58" description="Number of wheelsets of the vehicle (outputs of further wheelsets stay zero)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Integer/>
     </ScalarVariable>
     <!-- index 60 -->
-    <ScalarVariable name="wheelset[1].yaw" valueReference="59" description="Yaw angle relative to the track (the angle of attack)" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="Angle" unit="rad"/>
+    <ScalarVariable name="wheelset[1].y" valueReference="59" description="Lateral displacement relative to the track centreline, positive to the left" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Length" unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- index 61 -->
-    <ScalarVariable name="wheelset[1].roll" valueReference="60" description="Roll angle relative to the track plane, positive left side up" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[1].yaw" valueReference="60" description="Yaw angle relative to the track (the angle of attack)" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Angle" unit="rad"/>
     </ScalarVariable>
     <!-- index 62 -->
-    <ScalarVariable name="wheelset[1].omega" valueReference="61" description="Angular velocity of the wheels about the axle (for a traction model)" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="AngularVelocity" unit="rad/s"/>
+    <ScalarVariable name="wheelset[1].roll" valueReference="61" description="Roll angle relative to the track plane, positive left side up" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Angle" unit="rad"/>
     </ScalarVariable>
     <!-- index 63 -->
-    <ScalarVariable name="wheelset[1].sumY" valueReference="62" description="Sum of the lateral rail forces on the wheelset (the track-shifting force, opposite sign)" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="Force" unit="N" displayUnit="kN"/>
+    <ScalarVariable name="wheelset[1].omega" valueReference="62" description="Angular velocity of the wheels about the axle (for a traction model)" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="AngularVelocity" unit="rad/s"/>
     </ScalarVariable>
     <!-- index 64 -->
-    <ScalarVariable name="wheelset[1].prudhomme_limit" valueReference="63" description="Prud&apos;homme&apos;s limit of the track-shifting force, 10 kN + P0/3 with P0 the static axle load" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="wheelset[1].sumY" valueReference="63" description="Sum of the lateral rail forces on the wheelset (the track-shifting force, opposite sign)" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Force" unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 65 -->
-    <ScalarVariable name="wheelset[1].prudhomme_margin" valueReference="64" description="Prud&apos;homme&apos;s limit minus |sumY|" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[1].prudhomme_limit" valueReference="64" description="Prud&apos;homme&apos;s limit of the track-shifting force, 10 kN + P0/3 with P0 the static axle load" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real declaredType="Force" unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 66 -->
-    <ScalarVariable name="wheelset[1].left.N" valueReference="65" description="Normal force of the rail on the wheel" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[1].prudhomme_margin" valueReference="65" description="Prud&apos;homme&apos;s limit minus |sumY|" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Force" unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 67 -->
-    <ScalarVariable name="wheelset[1].left.Y" valueReference="66" description="Lateral force of the rail on the wheel, track frame, positive to the left" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[1].left.N" valueReference="66" description="Normal force of the rail on the wheel" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Force" unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 68 -->
-    <ScalarVariable name="wheelset[1].left.Q" valueReference="67" description="Vertical force of the rail on the wheel, track frame, positive upwards (wheel load)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[1].left.Y" valueReference="67" description="Lateral force of the rail on the wheel, track frame, positive to the left" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Force" unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 69 -->
-    <ScalarVariable name="wheelset[1].left.Fx" valueReference="68" description="Longitudinal creep force of the rail on the wheel, positive forwards" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[1].left.Q" valueReference="68" description="Vertical force of the rail on the wheel, track frame, positive upwards (wheel load)" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Force" unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 70 -->
-    <ScalarVariable name="wheelset[1].left.YQ" valueReference="69" description="Derailment quotient Y/Q, positive when the wheel pushes its rail outwards" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="Ratio" unit="1"/>
-    </ScalarVariable>
-    <!-- index 71 -->
-    <ScalarVariable name="wheelset[1].left.contact_angle" valueReference="70" description="Contact angle, positive when the normal force on the wheel points towards the track centre" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="Angle" unit="rad"/>
-    </ScalarVariable>
-    <!-- index 72 -->
-    <ScalarVariable name="wheelset[1].left.r" valueReference="71" description="Rolling radius at the contact point" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="Length" unit="m" displayUnit="mm"/>
-    </ScalarVariable>
-    <!-- index 73 -->
-    <ScalarVariable name="wheelset[1].left.flange.N" valueReference="72" description="Normal force of a second (flange) contact point (zero with the constraint contact, which keeps one point per wheel)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[1].left.Fx" valueReference="69" description="Longitudinal creep force of the rail on the wheel, positive forwards" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Force" unit="N" displayUnit="kN"/>
     </ScalarVariable>
-    <!-- index 74 -->
-    <ScalarVariable name="wheelset[1].left.points" valueReference="73" description="Number of contact points of the wheel within 0.1 mm of touching" causality="output" variability="discrete" initial="calculated">
-      <Integer/>
-    </ScalarVariable>
-    <!-- index 75 -->
-    <ScalarVariable name="wheelset[1].left.creepage.x" valueReference="74" description="Longitudinal creepage" causality="output" variability="continuous" initial="calculated">
+    <!-- index 71 -->
+    <ScalarVariable name="wheelset[1].left.YQ" valueReference="70" description="Derailment quotient Y/Q, positive when the wheel pushes its rail outwards" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Ratio" unit="1"/>
     </ScalarVariable>
+    <!-- index 72 -->
+    <ScalarVariable name="wheelset[1].left.contact_angle" valueReference="71" description="Contact angle, positive when the normal force on the wheel points towards the track centre" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Angle" unit="rad"/>
+    </ScalarVariable>
+    <!-- index 73 -->
+    <ScalarVariable name="wheelset[1].left.r" valueReference="72" description="Rolling radius at the contact point" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Length" unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- index 74 -->
+    <ScalarVariable name="wheelset[1].left.flange.N" valueReference="73" description="Normal force of a second (flange) contact point (zero with the constraint contact, which keeps one point per wheel)" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Force" unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- index 75 -->
+    <ScalarVariable name="wheelset[1].left.points" valueReference="74" description="Number of contact points of the wheel within 0.1 mm of touching" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
     <!-- index 76 -->
-    <ScalarVariable name="wheelset[1].left.creepage.y" valueReference="75" description="Lateral creepage" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[1].left.creepage.x" valueReference="75" description="Longitudinal creepage" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Ratio" unit="1"/>
     </ScalarVariable>
     <!-- index 77 -->
-    <ScalarVariable name="wheelset[1].left.creepage.spin" valueReference="76" description="Spin creepage" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="SpinCreepage" unit="1/m"/>
-    </ScalarVariable>
-    <!-- index 78 -->
-    <ScalarVariable name="wheelset[1].left.dQQ" valueReference="77" description="Wheel unloading (Q0 - Q)/Q0, Q0 the static wheel load" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[1].left.creepage.y" valueReference="76" description="Lateral creepage" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Ratio" unit="1"/>
     </ScalarVariable>
+    <!-- index 78 -->
+    <ScalarVariable name="wheelset[1].left.creepage.spin" valueReference="77" description="Spin creepage" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="SpinCreepage" unit="1/m"/>
+    </ScalarVariable>
     <!-- index 79 -->
-    <ScalarVariable name="wheelset[1].left.nadal_limit" valueReference="78" description="Nadal&apos;s limit (tan d - mu)/(1 + mu tan d) at the current contact angle d" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[1].left.dQQ" valueReference="78" description="Wheel unloading (Q0 - Q)/Q0, Q0 the static wheel load" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Ratio" unit="1"/>
     </ScalarVariable>
     <!-- index 80 -->
-    <ScalarVariable name="wheelset[1].left.YQ_2m" valueReference="79" description="Y/Q as its sliding mean over the last 2 m travelled (EN 14363)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[1].left.nadal_limit" valueReference="79" description="Nadal&apos;s limit (tan d - mu)/(1 + mu tan d) at the current contact angle d" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Ratio" unit="1"/>
     </ScalarVariable>
     <!-- index 81 -->
-    <ScalarVariable name="wheelset[1].right.N" valueReference="80" description="Normal force of the rail on the wheel" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="Force" unit="N" displayUnit="kN"/>
+    <ScalarVariable name="wheelset[1].left.YQ_2m" valueReference="80" description="Y/Q as its sliding mean over the last 2 m travelled (EN 14363)" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Ratio" unit="1"/>
     </ScalarVariable>
     <!-- index 82 -->
-    <ScalarVariable name="wheelset[1].right.Y" valueReference="81" description="Lateral force of the rail on the wheel, track frame, positive to the left" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[1].right.N" valueReference="81" description="Normal force of the rail on the wheel" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Force" unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 83 -->
-    <ScalarVariable name="wheelset[1].right.Q" valueReference="82" description="Vertical force of the rail on the wheel, track frame, positive upwards (wheel load)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[1].right.Y" valueReference="82" description="Lateral force of the rail on the wheel, track frame, positive to the left" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Force" unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 84 -->
-    <ScalarVariable name="wheelset[1].right.Fx" valueReference="83" description="Longitudinal creep force of the rail on the wheel, positive forwards" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[1].right.Q" valueReference="83" description="Vertical force of the rail on the wheel, track frame, positive upwards (wheel load)" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Force" unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 85 -->
-    <ScalarVariable name="wheelset[1].right.YQ" valueReference="84" description="Derailment quotient Y/Q, positive when the wheel pushes its rail outwards" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="Ratio" unit="1"/>
-    </ScalarVariable>
-    <!-- index 86 -->
-    <ScalarVariable name="wheelset[1].right.contact_angle" valueReference="85" description="Contact angle, positive when the normal force on the wheel points towards the track centre" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="Angle" unit="rad"/>
-    </ScalarVariable>
-    <!-- index 87 -->
-    <ScalarVariable name="wheelset[1].right.r" valueReference="86" description="Rolling radius at the contact point" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="Length" unit="m" displayUnit="mm"/>
-    </ScalarVariable>
-    <!-- index 88 -->
-    <ScalarVariable name="wheelset[1].right.flange.N" valueReference="87" description="Normal force of a second (flange) contact point (zero with the constraint contact, which keeps one point per wheel)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[1].right.Fx" valueReference="84" description="Longitudinal creep force of the rail on the wheel, positive forwards" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Force" unit="N" displayUnit="kN"/>
     </ScalarVariable>
-    <!-- index 89 -->
-    <ScalarVariable name="wheelset[1].right.points" valueReference="88" description="Number of contact points of the wheel within 0.1 mm of touching" causality="output" variability="discrete" initial="calculated">
-      <Integer/>
-    </ScalarVariable>
-    <!-- index 90 -->
-    <ScalarVariable name="wheelset[1].right.creepage.x" valueReference="89" description="Longitudinal creepage" causality="output" variability="continuous" initial="calculated">
+    <!-- index 86 -->
+    <ScalarVariable name="wheelset[1].right.YQ" valueReference="85" description="Derailment quotient Y/Q, positive when the wheel pushes its rail outwards" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Ratio" unit="1"/>
     </ScalarVariable>
+    <!-- index 87 -->
+    <ScalarVariable name="wheelset[1].right.contact_angle" valueReference="86" description="Contact angle, positive when the normal force on the wheel points towards the track centre" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Angle" unit="rad"/>
+    </ScalarVariable>
+    <!-- index 88 -->
+    <ScalarVariable name="wheelset[1].right.r" valueReference="87" description="Rolling radius at the contact point" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Length" unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- index 89 -->
+    <ScalarVariable name="wheelset[1].right.flange.N" valueReference="88" description="Normal force of a second (flange) contact point (zero with the constraint contact, which keeps one point per wheel)" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Force" unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- index 90 -->
+    <ScalarVariable name="wheelset[1].right.points" valueReference="89" description="Number of contact points of the wheel within 0.1 mm of touching" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
     <!-- index 91 -->
-    <ScalarVariable name="wheelset[1].right.creepage.y" valueReference="90" description="Lateral creepage" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[1].right.creepage.x" valueReference="90" description="Longitudinal creepage" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Ratio" unit="1"/>
     </ScalarVariable>
     <!-- index 92 -->
-    <ScalarVariable name="wheelset[1].right.creepage.spin" valueReference="91" description="Spin creepage" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="SpinCreepage" unit="1/m"/>
-    </ScalarVariable>
-    <!-- index 93 -->
-    <ScalarVariable name="wheelset[1].right.dQQ" valueReference="92" description="Wheel unloading (Q0 - Q)/Q0, Q0 the static wheel load" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[1].right.creepage.y" valueReference="91" description="Lateral creepage" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Ratio" unit="1"/>
     </ScalarVariable>
+    <!-- index 93 -->
+    <ScalarVariable name="wheelset[1].right.creepage.spin" valueReference="92" description="Spin creepage" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="SpinCreepage" unit="1/m"/>
+    </ScalarVariable>
     <!-- index 94 -->
-    <ScalarVariable name="wheelset[1].right.nadal_limit" valueReference="93" description="Nadal&apos;s limit (tan d - mu)/(1 + mu tan d) at the current contact angle d" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[1].right.dQQ" valueReference="93" description="Wheel unloading (Q0 - Q)/Q0, Q0 the static wheel load" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Ratio" unit="1"/>
     </ScalarVariable>
     <!-- index 95 -->
-    <ScalarVariable name="wheelset[1].right.YQ_2m" valueReference="94" description="Y/Q as its sliding mean over the last 2 m travelled (EN 14363)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[1].right.nadal_limit" valueReference="94" description="Nadal&apos;s limit (tan d - mu)/(1 + mu tan d) at the current contact angle d" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Ratio" unit="1"/>
     </ScalarVariable>
     <!-- index 96 -->
-    <ScalarVariable name="wheelset[2].y" valueReference="95" description="Lateral displacement relative to the track centreline, positive to the left" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="Length" unit="m" displayUnit="mm"/>
+    <ScalarVariable name="wheelset[1].right.YQ_2m" valueReference="95" description="Y/Q as its sliding mean over the last 2 m travelled (EN 14363)" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Ratio" unit="1"/>
     </ScalarVariable>
     <!-- index 97 -->
-    <ScalarVariable name="wheelset[2].yaw" valueReference="96" description="Yaw angle relative to the track (the angle of attack)" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="Angle" unit="rad"/>
+    <ScalarVariable name="wheelset[2].y" valueReference="96" description="Lateral displacement relative to the track centreline, positive to the left" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Length" unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- index 98 -->
-    <ScalarVariable name="wheelset[2].roll" valueReference="97" description="Roll angle relative to the track plane, positive left side up" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[2].yaw" valueReference="97" description="Yaw angle relative to the track (the angle of attack)" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Angle" unit="rad"/>
     </ScalarVariable>
     <!-- index 99 -->
-    <ScalarVariable name="wheelset[2].omega" valueReference="98" description="Angular velocity of the wheels about the axle (for a traction model)" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="AngularVelocity" unit="rad/s"/>
+    <ScalarVariable name="wheelset[2].roll" valueReference="98" description="Roll angle relative to the track plane, positive left side up" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Angle" unit="rad"/>
     </ScalarVariable>
     <!-- index 100 -->
-    <ScalarVariable name="wheelset[2].sumY" valueReference="99" description="Sum of the lateral rail forces on the wheelset (the track-shifting force, opposite sign)" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="Force" unit="N" displayUnit="kN"/>
+    <ScalarVariable name="wheelset[2].omega" valueReference="99" description="Angular velocity of the wheels about the axle (for a traction model)" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="AngularVelocity" unit="rad/s"/>
     </ScalarVariable>
     <!-- index 101 -->
-    <ScalarVariable name="wheelset[2].prudhomme_limit" valueReference="100" description="Prud&apos;homme&apos;s limit of the track-shifting force, 10 kN + P0/3 with P0 the static axle load" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="wheelset[2].sumY" valueReference="100" description="Sum of the lateral rail forces on the wheelset (the track-shifting force, opposite sign)" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Force" unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 102 -->
-    <ScalarVariable name="wheelset[2].prudhomme_margin" valueReference="101" description="Prud&apos;homme&apos;s limit minus |sumY|" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[2].prudhomme_limit" valueReference="101" description="Prud&apos;homme&apos;s limit of the track-shifting force, 10 kN + P0/3 with P0 the static axle load" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real declaredType="Force" unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 103 -->
-    <ScalarVariable name="wheelset[2].left.N" valueReference="102" description="Normal force of the rail on the wheel" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[2].prudhomme_margin" valueReference="102" description="Prud&apos;homme&apos;s limit minus |sumY|" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Force" unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 104 -->
-    <ScalarVariable name="wheelset[2].left.Y" valueReference="103" description="Lateral force of the rail on the wheel, track frame, positive to the left" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[2].left.N" valueReference="103" description="Normal force of the rail on the wheel" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Force" unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 105 -->
-    <ScalarVariable name="wheelset[2].left.Q" valueReference="104" description="Vertical force of the rail on the wheel, track frame, positive upwards (wheel load)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[2].left.Y" valueReference="104" description="Lateral force of the rail on the wheel, track frame, positive to the left" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Force" unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 106 -->
-    <ScalarVariable name="wheelset[2].left.Fx" valueReference="105" description="Longitudinal creep force of the rail on the wheel, positive forwards" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[2].left.Q" valueReference="105" description="Vertical force of the rail on the wheel, track frame, positive upwards (wheel load)" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Force" unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 107 -->
-    <ScalarVariable name="wheelset[2].left.YQ" valueReference="106" description="Derailment quotient Y/Q, positive when the wheel pushes its rail outwards" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="Ratio" unit="1"/>
-    </ScalarVariable>
-    <!-- index 108 -->
-    <ScalarVariable name="wheelset[2].left.contact_angle" valueReference="107" description="Contact angle, positive when the normal force on the wheel points towards the track centre" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="Angle" unit="rad"/>
-    </ScalarVariable>
-    <!-- index 109 -->
-    <ScalarVariable name="wheelset[2].left.r" valueReference="108" description="Rolling radius at the contact point" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="Length" unit="m" displayUnit="mm"/>
-    </ScalarVariable>
-    <!-- index 110 -->
-    <ScalarVariable name="wheelset[2].left.flange.N" valueReference="109" description="Normal force of a second (flange) contact point (zero with the constraint contact, which keeps one point per wheel)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[2].left.Fx" valueReference="106" description="Longitudinal creep force of the rail on the wheel, positive forwards" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Force" unit="N" displayUnit="kN"/>
     </ScalarVariable>
-    <!-- index 111 -->
-    <ScalarVariable name="wheelset[2].left.points" valueReference="110" description="Number of contact points of the wheel within 0.1 mm of touching" causality="output" variability="discrete" initial="calculated">
-      <Integer/>
-    </ScalarVariable>
-    <!-- index 112 -->
-    <ScalarVariable name="wheelset[2].left.creepage.x" valueReference="111" description="Longitudinal creepage" causality="output" variability="continuous" initial="calculated">
+    <!-- index 108 -->
+    <ScalarVariable name="wheelset[2].left.YQ" valueReference="107" description="Derailment quotient Y/Q, positive when the wheel pushes its rail outwards" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Ratio" unit="1"/>
     </ScalarVariable>
+    <!-- index 109 -->
+    <ScalarVariable name="wheelset[2].left.contact_angle" valueReference="108" description="Contact angle, positive when the normal force on the wheel points towards the track centre" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Angle" unit="rad"/>
+    </ScalarVariable>
+    <!-- index 110 -->
+    <ScalarVariable name="wheelset[2].left.r" valueReference="109" description="Rolling radius at the contact point" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Length" unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- index 111 -->
+    <ScalarVariable name="wheelset[2].left.flange.N" valueReference="110" description="Normal force of a second (flange) contact point (zero with the constraint contact, which keeps one point per wheel)" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Force" unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- index 112 -->
+    <ScalarVariable name="wheelset[2].left.points" valueReference="111" description="Number of contact points of the wheel within 0.1 mm of touching" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
     <!-- index 113 -->
-    <ScalarVariable name="wheelset[2].left.creepage.y" valueReference="112" description="Lateral creepage" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[2].left.creepage.x" valueReference="112" description="Longitudinal creepage" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Ratio" unit="1"/>
     </ScalarVariable>
     <!-- index 114 -->
-    <ScalarVariable name="wheelset[2].left.creepage.spin" valueReference="113" description="Spin creepage" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="SpinCreepage" unit="1/m"/>
-    </ScalarVariable>
-    <!-- index 115 -->
-    <ScalarVariable name="wheelset[2].left.dQQ" valueReference="114" description="Wheel unloading (Q0 - Q)/Q0, Q0 the static wheel load" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[2].left.creepage.y" valueReference="113" description="Lateral creepage" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Ratio" unit="1"/>
     </ScalarVariable>
+    <!-- index 115 -->
+    <ScalarVariable name="wheelset[2].left.creepage.spin" valueReference="114" description="Spin creepage" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="SpinCreepage" unit="1/m"/>
+    </ScalarVariable>
     <!-- index 116 -->
-    <ScalarVariable name="wheelset[2].left.nadal_limit" valueReference="115" description="Nadal&apos;s limit (tan d - mu)/(1 + mu tan d) at the current contact angle d" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[2].left.dQQ" valueReference="115" description="Wheel unloading (Q0 - Q)/Q0, Q0 the static wheel load" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Ratio" unit="1"/>
     </ScalarVariable>
     <!-- index 117 -->
-    <ScalarVariable name="wheelset[2].left.YQ_2m" valueReference="116" description="Y/Q as its sliding mean over the last 2 m travelled (EN 14363)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[2].left.nadal_limit" valueReference="116" description="Nadal&apos;s limit (tan d - mu)/(1 + mu tan d) at the current contact angle d" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Ratio" unit="1"/>
     </ScalarVariable>
     <!-- index 118 -->
-    <ScalarVariable name="wheelset[2].right.N" valueReference="117" description="Normal force of the rail on the wheel" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="Force" unit="N" displayUnit="kN"/>
+    <ScalarVariable name="wheelset[2].left.YQ_2m" valueReference="117" description="Y/Q as its sliding mean over the last 2 m travelled (EN 14363)" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Ratio" unit="1"/>
     </ScalarVariable>
     <!-- index 119 -->
-    <ScalarVariable name="wheelset[2].right.Y" valueReference="118" description="Lateral force of the rail on the wheel, track frame, positive to the left" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[2].right.N" valueReference="118" description="Normal force of the rail on the wheel" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Force" unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 120 -->
-    <ScalarVariable name="wheelset[2].right.Q" valueReference="119" description="Vertical force of the rail on the wheel, track frame, positive upwards (wheel load)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[2].right.Y" valueReference="119" description="Lateral force of the rail on the wheel, track frame, positive to the left" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Force" unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 121 -->
-    <ScalarVariable name="wheelset[2].right.Fx" valueReference="120" description="Longitudinal creep force of the rail on the wheel, positive forwards" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[2].right.Q" valueReference="120" description="Vertical force of the rail on the wheel, track frame, positive upwards (wheel load)" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Force" unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 122 -->
-    <ScalarVariable name="wheelset[2].right.YQ" valueReference="121" description="Derailment quotient Y/Q, positive when the wheel pushes its rail outwards" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="Ratio" unit="1"/>
-    </ScalarVariable>
-    <!-- index 123 -->
-    <ScalarVariable name="wheelset[2].right.contact_angle" valueReference="122" description="Contact angle, positive when the normal force on the wheel points towards the track centre" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="Angle" unit="rad"/>
-    </ScalarVariable>
-    <!-- index 124 -->
-    <ScalarVariable name="wheelset[2].right.r" valueReference="123" description="Rolling radius at the contact point" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="Length" unit="m" displayUnit="mm"/>
-    </ScalarVariable>
-    <!-- index 125 -->
-    <ScalarVariable name="wheelset[2].right.flange.N" valueReference="124" description="Normal force of a second (flange) contact point (zero with the constraint contact, which keeps one point per wheel)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[2].right.Fx" valueReference="121" description="Longitudinal creep force of the rail on the wheel, positive forwards" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Force" unit="N" displayUnit="kN"/>
     </ScalarVariable>
-    <!-- index 126 -->
-    <ScalarVariable name="wheelset[2].right.points" valueReference="125" description="Number of contact points of the wheel within 0.1 mm of touching" causality="output" variability="discrete" initial="calculated">
-      <Integer/>
-    </ScalarVariable>
-    <!-- index 127 -->
-    <ScalarVariable name="wheelset[2].right.creepage.x" valueReference="126" description="Longitudinal creepage" causality="output" variability="continuous" initial="calculated">
+    <!-- index 123 -->
+    <ScalarVariable name="wheelset[2].right.YQ" valueReference="122" description="Derailment quotient Y/Q, positive when the wheel pushes its rail outwards" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Ratio" unit="1"/>
     </ScalarVariable>
+    <!-- index 124 -->
+    <ScalarVariable name="wheelset[2].right.contact_angle" valueReference="123" description="Contact angle, positive when the normal force on the wheel points towards the track centre" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Angle" unit="rad"/>
+    </ScalarVariable>
+    <!-- index 125 -->
+    <ScalarVariable name="wheelset[2].right.r" valueReference="124" description="Rolling radius at the contact point" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Length" unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- index 126 -->
+    <ScalarVariable name="wheelset[2].right.flange.N" valueReference="125" description="Normal force of a second (flange) contact point (zero with the constraint contact, which keeps one point per wheel)" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Force" unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- index 127 -->
+    <ScalarVariable name="wheelset[2].right.points" valueReference="126" description="Number of contact points of the wheel within 0.1 mm of touching" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
     <!-- index 128 -->
-    <ScalarVariable name="wheelset[2].right.creepage.y" valueReference="127" description="Lateral creepage" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[2].right.creepage.x" valueReference="127" description="Longitudinal creepage" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Ratio" unit="1"/>
     </ScalarVariable>
     <!-- index 129 -->
-    <ScalarVariable name="wheelset[2].right.creepage.spin" valueReference="128" description="Spin creepage" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="SpinCreepage" unit="1/m"/>
-    </ScalarVariable>
-    <!-- index 130 -->
-    <ScalarVariable name="wheelset[2].right.dQQ" valueReference="129" description="Wheel unloading (Q0 - Q)/Q0, Q0 the static wheel load" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[2].right.creepage.y" valueReference="128" description="Lateral creepage" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Ratio" unit="1"/>
     </ScalarVariable>
+    <!-- index 130 -->
+    <ScalarVariable name="wheelset[2].right.creepage.spin" valueReference="129" description="Spin creepage" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="SpinCreepage" unit="1/m"/>
+    </ScalarVariable>
     <!-- index 131 -->
-    <ScalarVariable name="wheelset[2].right.nadal_limit" valueReference="130" description="Nadal&apos;s limit (tan d - mu)/(1 + mu tan d) at the current contact angle d" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[2].right.dQQ" valueReference="130" description="Wheel unloading (Q0 - Q)/Q0, Q0 the static wheel load" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Ratio" unit="1"/>
     </ScalarVariable>
     <!-- index 132 -->
-    <ScalarVariable name="wheelset[2].right.YQ_2m" valueReference="131" description="Y/Q as its sliding mean over the last 2 m travelled (EN 14363)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[2].right.nadal_limit" valueReference="131" description="Nadal&apos;s limit (tan d - mu)/(1 + mu tan d) at the current contact angle d" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Ratio" unit="1"/>
     </ScalarVariable>
     <!-- index 133 -->
-    <ScalarVariable name="wheelset[3].y" valueReference="132" description="Lateral displacement relative to the track centreline, positive to the left" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="Length" unit="m" displayUnit="mm"/>
+    <ScalarVariable name="wheelset[2].right.YQ_2m" valueReference="132" description="Y/Q as its sliding mean over the last 2 m travelled (EN 14363)" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Ratio" unit="1"/>
     </ScalarVariable>
     <!-- index 134 -->
-    <ScalarVariable name="wheelset[3].yaw" valueReference="133" description="Yaw angle relative to the track (the angle of attack)" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="Angle" unit="rad"/>
+    <ScalarVariable name="wheelset[3].y" valueReference="133" description="Lateral displacement relative to the track centreline, positive to the left" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Length" unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- index 135 -->
-    <ScalarVariable name="wheelset[3].roll" valueReference="134" description="Roll angle relative to the track plane, positive left side up" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[3].yaw" valueReference="134" description="Yaw angle relative to the track (the angle of attack)" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Angle" unit="rad"/>
     </ScalarVariable>
     <!-- index 136 -->
-    <ScalarVariable name="wheelset[3].omega" valueReference="135" description="Angular velocity of the wheels about the axle (for a traction model)" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="AngularVelocity" unit="rad/s"/>
+    <ScalarVariable name="wheelset[3].roll" valueReference="135" description="Roll angle relative to the track plane, positive left side up" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Angle" unit="rad"/>
     </ScalarVariable>
     <!-- index 137 -->
-    <ScalarVariable name="wheelset[3].sumY" valueReference="136" description="Sum of the lateral rail forces on the wheelset (the track-shifting force, opposite sign)" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="Force" unit="N" displayUnit="kN"/>
+    <ScalarVariable name="wheelset[3].omega" valueReference="136" description="Angular velocity of the wheels about the axle (for a traction model)" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="AngularVelocity" unit="rad/s"/>
     </ScalarVariable>
     <!-- index 138 -->
-    <ScalarVariable name="wheelset[3].prudhomme_limit" valueReference="137" description="Prud&apos;homme&apos;s limit of the track-shifting force, 10 kN + P0/3 with P0 the static axle load" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="wheelset[3].sumY" valueReference="137" description="Sum of the lateral rail forces on the wheelset (the track-shifting force, opposite sign)" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Force" unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 139 -->
-    <ScalarVariable name="wheelset[3].prudhomme_margin" valueReference="138" description="Prud&apos;homme&apos;s limit minus |sumY|" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[3].prudhomme_limit" valueReference="138" description="Prud&apos;homme&apos;s limit of the track-shifting force, 10 kN + P0/3 with P0 the static axle load" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real declaredType="Force" unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 140 -->
-    <ScalarVariable name="wheelset[3].left.N" valueReference="139" description="Normal force of the rail on the wheel" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[3].prudhomme_margin" valueReference="139" description="Prud&apos;homme&apos;s limit minus |sumY|" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Force" unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 141 -->
-    <ScalarVariable name="wheelset[3].left.Y" valueReference="140" description="Lateral force of the rail on the wheel, track frame, positive to the left" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[3].left.N" valueReference="140" description="Normal force of the rail on the wheel" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Force" unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 142 -->
-    <ScalarVariable name="wheelset[3].left.Q" valueReference="141" description="Vertical force of the rail on the wheel, track frame, positive upwards (wheel load)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[3].left.Y" valueReference="141" description="Lateral force of the rail on the wheel, track frame, positive to the left" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Force" unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 143 -->
-    <ScalarVariable name="wheelset[3].left.Fx" valueReference="142" description="Longitudinal creep force of the rail on the wheel, positive forwards" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[3].left.Q" valueReference="142" description="Vertical force of the rail on the wheel, track frame, positive upwards (wheel load)" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Force" unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 144 -->
-    <ScalarVariable name="wheelset[3].left.YQ" valueReference="143" description="Derailment quotient Y/Q, positive when the wheel pushes its rail outwards" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="Ratio" unit="1"/>
-    </ScalarVariable>
-    <!-- index 145 -->
-    <ScalarVariable name="wheelset[3].left.contact_angle" valueReference="144" description="Contact angle, positive when the normal force on the wheel points towards the track centre" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="Angle" unit="rad"/>
-    </ScalarVariable>
-    <!-- index 146 -->
-    <ScalarVariable name="wheelset[3].left.r" valueReference="145" description="Rolling radius at the contact point" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="Length" unit="m" displayUnit="mm"/>
-    </ScalarVariable>
-    <!-- index 147 -->
-    <ScalarVariable name="wheelset[3].left.flange.N" valueReference="146" description="Normal force of a second (flange) contact point (zero with the constraint contact, which keeps one point per wheel)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[3].left.Fx" valueReference="143" description="Longitudinal creep force of the rail on the wheel, positive forwards" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Force" unit="N" displayUnit="kN"/>
     </ScalarVariable>
-    <!-- index 148 -->
-    <ScalarVariable name="wheelset[3].left.points" valueReference="147" description="Number of contact points of the wheel within 0.1 mm of touching" causality="output" variability="discrete" initial="calculated">
-      <Integer/>
-    </ScalarVariable>
-    <!-- index 149 -->
-    <ScalarVariable name="wheelset[3].left.creepage.x" valueReference="148" description="Longitudinal creepage" causality="output" variability="continuous" initial="calculated">
+    <!-- index 145 -->
+    <ScalarVariable name="wheelset[3].left.YQ" valueReference="144" description="Derailment quotient Y/Q, positive when the wheel pushes its rail outwards" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Ratio" unit="1"/>
     </ScalarVariable>
+    <!-- index 146 -->
+    <ScalarVariable name="wheelset[3].left.contact_angle" valueReference="145" description="Contact angle, positive when the normal force on the wheel points towards the track centre" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Angle" unit="rad"/>
+    </ScalarVariable>
+    <!-- index 147 -->
+    <ScalarVariable name="wheelset[3].left.r" valueReference="146" description="Rolling radius at the contact point" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Length" unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- index 148 -->
+    <ScalarVariable name="wheelset[3].left.flange.N" valueReference="147" description="Normal force of a second (flange) contact point (zero with the constraint contact, which keeps one point per wheel)" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Force" unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- index 149 -->
+    <ScalarVariable name="wheelset[3].left.points" valueReference="148" description="Number of contact points of the wheel within 0.1 mm of touching" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
     <!-- index 150 -->
-    <ScalarVariable name="wheelset[3].left.creepage.y" valueReference="149" description="Lateral creepage" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[3].left.creepage.x" valueReference="149" description="Longitudinal creepage" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Ratio" unit="1"/>
     </ScalarVariable>
     <!-- index 151 -->
-    <ScalarVariable name="wheelset[3].left.creepage.spin" valueReference="150" description="Spin creepage" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="SpinCreepage" unit="1/m"/>
-    </ScalarVariable>
-    <!-- index 152 -->
-    <ScalarVariable name="wheelset[3].left.dQQ" valueReference="151" description="Wheel unloading (Q0 - Q)/Q0, Q0 the static wheel load" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[3].left.creepage.y" valueReference="150" description="Lateral creepage" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Ratio" unit="1"/>
     </ScalarVariable>
+    <!-- index 152 -->
+    <ScalarVariable name="wheelset[3].left.creepage.spin" valueReference="151" description="Spin creepage" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="SpinCreepage" unit="1/m"/>
+    </ScalarVariable>
     <!-- index 153 -->
-    <ScalarVariable name="wheelset[3].left.nadal_limit" valueReference="152" description="Nadal&apos;s limit (tan d - mu)/(1 + mu tan d) at the current contact angle d" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[3].left.dQQ" valueReference="152" description="Wheel unloading (Q0 - Q)/Q0, Q0 the static wheel load" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Ratio" unit="1"/>
     </ScalarVariable>
     <!-- index 154 -->
-    <ScalarVariable name="wheelset[3].left.YQ_2m" valueReference="153" description="Y/Q as its sliding mean over the last 2 m travelled (EN 14363)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[3].left.nadal_limit" valueReference="153" description="Nadal&apos;s limit (tan d - mu)/(1 + mu tan d) at the current contact angle d" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Ratio" unit="1"/>
     </ScalarVariable>
     <!-- index 155 -->
-    <ScalarVariable name="wheelset[3].right.N" valueReference="154" description="Normal force of the rail on the wheel" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="Force" unit="N" displayUnit="kN"/>
+    <ScalarVariable name="wheelset[3].left.YQ_2m" valueReference="154" description="Y/Q as its sliding mean over the last 2 m travelled (EN 14363)" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Ratio" unit="1"/>
     </ScalarVariable>
     <!-- index 156 -->
-    <ScalarVariable name="wheelset[3].right.Y" valueReference="155" description="Lateral force of the rail on the wheel, track frame, positive to the left" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[3].right.N" valueReference="155" description="Normal force of the rail on the wheel" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Force" unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 157 -->
-    <ScalarVariable name="wheelset[3].right.Q" valueReference="156" description="Vertical force of the rail on the wheel, track frame, positive upwards (wheel load)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[3].right.Y" valueReference="156" description="Lateral force of the rail on the wheel, track frame, positive to the left" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Force" unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 158 -->
-    <ScalarVariable name="wheelset[3].right.Fx" valueReference="157" description="Longitudinal creep force of the rail on the wheel, positive forwards" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[3].right.Q" valueReference="157" description="Vertical force of the rail on the wheel, track frame, positive upwards (wheel load)" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Force" unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 159 -->
-    <ScalarVariable name="wheelset[3].right.YQ" valueReference="158" description="Derailment quotient Y/Q, positive when the wheel pushes its rail outwards" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="Ratio" unit="1"/>
-    </ScalarVariable>
-    <!-- index 160 -->
-    <ScalarVariable name="wheelset[3].right.contact_angle" valueReference="159" description="Contact angle, positive when the normal force on the wheel points towards the track centre" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="Angle" unit="rad"/>
-    </ScalarVariable>
-    <!-- index 161 -->
-    <ScalarVariable name="wheelset[3].right.r" valueReference="160" description="Rolling radius at the contact point" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="Length" unit="m" displayUnit="mm"/>
-    </ScalarVariable>
-    <!-- index 162 -->
-    <ScalarVariable name="wheelset[3].right.flange.N" valueReference="161" description="Normal force of a second (flange) contact point (zero with the constraint contact, which keeps one point per wheel)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[3].right.Fx" valueReference="158" description="Longitudinal creep force of the rail on the wheel, positive forwards" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Force" unit="N" displayUnit="kN"/>
     </ScalarVariable>
-    <!-- index 163 -->
-    <ScalarVariable name="wheelset[3].right.points" valueReference="162" description="Number of contact points of the wheel within 0.1 mm of touching" causality="output" variability="discrete" initial="calculated">
-      <Integer/>
-    </ScalarVariable>
-    <!-- index 164 -->
-    <ScalarVariable name="wheelset[3].right.creepage.x" valueReference="163" description="Longitudinal creepage" causality="output" variability="continuous" initial="calculated">
+    <!-- index 160 -->
+    <ScalarVariable name="wheelset[3].right.YQ" valueReference="159" description="Derailment quotient Y/Q, positive when the wheel pushes its rail outwards" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Ratio" unit="1"/>
     </ScalarVariable>
+    <!-- index 161 -->
+    <ScalarVariable name="wheelset[3].right.contact_angle" valueReference="160" description="Contact angle, positive when the normal force on the wheel points towards the track centre" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Angle" unit="rad"/>
+    </ScalarVariable>
+    <!-- index 162 -->
+    <ScalarVariable name="wheelset[3].right.r" valueReference="161" description="Rolling radius at the contact point" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Length" unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- index 163 -->
+    <ScalarVariable name="wheelset[3].right.flange.N" valueReference="162" description="Normal force of a second (flange) contact point (zero with the constraint contact, which keeps one point per wheel)" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Force" unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- index 164 -->
+    <ScalarVariable name="wheelset[3].right.points" valueReference="163" description="Number of contact points of the wheel within 0.1 mm of touching" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
     <!-- index 165 -->
-    <ScalarVariable name="wheelset[3].right.creepage.y" valueReference="164" description="Lateral creepage" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[3].right.creepage.x" valueReference="164" description="Longitudinal creepage" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Ratio" unit="1"/>
     </ScalarVariable>
     <!-- index 166 -->
-    <ScalarVariable name="wheelset[3].right.creepage.spin" valueReference="165" description="Spin creepage" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="SpinCreepage" unit="1/m"/>
-    </ScalarVariable>
-    <!-- index 167 -->
-    <ScalarVariable name="wheelset[3].right.dQQ" valueReference="166" description="Wheel unloading (Q0 - Q)/Q0, Q0 the static wheel load" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[3].right.creepage.y" valueReference="165" description="Lateral creepage" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Ratio" unit="1"/>
     </ScalarVariable>
+    <!-- index 167 -->
+    <ScalarVariable name="wheelset[3].right.creepage.spin" valueReference="166" description="Spin creepage" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="SpinCreepage" unit="1/m"/>
+    </ScalarVariable>
     <!-- index 168 -->
-    <ScalarVariable name="wheelset[3].right.nadal_limit" valueReference="167" description="Nadal&apos;s limit (tan d - mu)/(1 + mu tan d) at the current contact angle d" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[3].right.dQQ" valueReference="167" description="Wheel unloading (Q0 - Q)/Q0, Q0 the static wheel load" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Ratio" unit="1"/>
     </ScalarVariable>
     <!-- index 169 -->
-    <ScalarVariable name="wheelset[3].right.YQ_2m" valueReference="168" description="Y/Q as its sliding mean over the last 2 m travelled (EN 14363)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[3].right.nadal_limit" valueReference="168" description="Nadal&apos;s limit (tan d - mu)/(1 + mu tan d) at the current contact angle d" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Ratio" unit="1"/>
     </ScalarVariable>
     <!-- index 170 -->
-    <ScalarVariable name="wheelset[4].y" valueReference="169" description="Lateral displacement relative to the track centreline, positive to the left" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="Length" unit="m" displayUnit="mm"/>
+    <ScalarVariable name="wheelset[3].right.YQ_2m" valueReference="169" description="Y/Q as its sliding mean over the last 2 m travelled (EN 14363)" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Ratio" unit="1"/>
     </ScalarVariable>
     <!-- index 171 -->
-    <ScalarVariable name="wheelset[4].yaw" valueReference="170" description="Yaw angle relative to the track (the angle of attack)" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="Angle" unit="rad"/>
+    <ScalarVariable name="wheelset[4].y" valueReference="170" description="Lateral displacement relative to the track centreline, positive to the left" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Length" unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- index 172 -->
-    <ScalarVariable name="wheelset[4].roll" valueReference="171" description="Roll angle relative to the track plane, positive left side up" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[4].yaw" valueReference="171" description="Yaw angle relative to the track (the angle of attack)" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Angle" unit="rad"/>
     </ScalarVariable>
     <!-- index 173 -->
-    <ScalarVariable name="wheelset[4].omega" valueReference="172" description="Angular velocity of the wheels about the axle (for a traction model)" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="AngularVelocity" unit="rad/s"/>
+    <ScalarVariable name="wheelset[4].roll" valueReference="172" description="Roll angle relative to the track plane, positive left side up" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Angle" unit="rad"/>
     </ScalarVariable>
     <!-- index 174 -->
-    <ScalarVariable name="wheelset[4].sumY" valueReference="173" description="Sum of the lateral rail forces on the wheelset (the track-shifting force, opposite sign)" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="Force" unit="N" displayUnit="kN"/>
+    <ScalarVariable name="wheelset[4].omega" valueReference="173" description="Angular velocity of the wheels about the axle (for a traction model)" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="AngularVelocity" unit="rad/s"/>
     </ScalarVariable>
     <!-- index 175 -->
-    <ScalarVariable name="wheelset[4].prudhomme_limit" valueReference="174" description="Prud&apos;homme&apos;s limit of the track-shifting force, 10 kN + P0/3 with P0 the static axle load" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="wheelset[4].sumY" valueReference="174" description="Sum of the lateral rail forces on the wheelset (the track-shifting force, opposite sign)" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Force" unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 176 -->
-    <ScalarVariable name="wheelset[4].prudhomme_margin" valueReference="175" description="Prud&apos;homme&apos;s limit minus |sumY|" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[4].prudhomme_limit" valueReference="175" description="Prud&apos;homme&apos;s limit of the track-shifting force, 10 kN + P0/3 with P0 the static axle load" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real declaredType="Force" unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 177 -->
-    <ScalarVariable name="wheelset[4].left.N" valueReference="176" description="Normal force of the rail on the wheel" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[4].prudhomme_margin" valueReference="176" description="Prud&apos;homme&apos;s limit minus |sumY|" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Force" unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 178 -->
-    <ScalarVariable name="wheelset[4].left.Y" valueReference="177" description="Lateral force of the rail on the wheel, track frame, positive to the left" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[4].left.N" valueReference="177" description="Normal force of the rail on the wheel" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Force" unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 179 -->
-    <ScalarVariable name="wheelset[4].left.Q" valueReference="178" description="Vertical force of the rail on the wheel, track frame, positive upwards (wheel load)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[4].left.Y" valueReference="178" description="Lateral force of the rail on the wheel, track frame, positive to the left" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Force" unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 180 -->
-    <ScalarVariable name="wheelset[4].left.Fx" valueReference="179" description="Longitudinal creep force of the rail on the wheel, positive forwards" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[4].left.Q" valueReference="179" description="Vertical force of the rail on the wheel, track frame, positive upwards (wheel load)" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Force" unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 181 -->
-    <ScalarVariable name="wheelset[4].left.YQ" valueReference="180" description="Derailment quotient Y/Q, positive when the wheel pushes its rail outwards" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="Ratio" unit="1"/>
-    </ScalarVariable>
-    <!-- index 182 -->
-    <ScalarVariable name="wheelset[4].left.contact_angle" valueReference="181" description="Contact angle, positive when the normal force on the wheel points towards the track centre" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="Angle" unit="rad"/>
-    </ScalarVariable>
-    <!-- index 183 -->
-    <ScalarVariable name="wheelset[4].left.r" valueReference="182" description="Rolling radius at the contact point" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="Length" unit="m" displayUnit="mm"/>
-    </ScalarVariable>
-    <!-- index 184 -->
-    <ScalarVariable name="wheelset[4].left.flange.N" valueReference="183" description="Normal force of a second (flange) contact point (zero with the constraint contact, which keeps one point per wheel)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[4].left.Fx" valueReference="180" description="Longitudinal creep force of the rail on the wheel, positive forwards" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Force" unit="N" displayUnit="kN"/>
     </ScalarVariable>
-    <!-- index 185 -->
-    <ScalarVariable name="wheelset[4].left.points" valueReference="184" description="Number of contact points of the wheel within 0.1 mm of touching" causality="output" variability="discrete" initial="calculated">
-      <Integer/>
-    </ScalarVariable>
-    <!-- index 186 -->
-    <ScalarVariable name="wheelset[4].left.creepage.x" valueReference="185" description="Longitudinal creepage" causality="output" variability="continuous" initial="calculated">
+    <!-- index 182 -->
+    <ScalarVariable name="wheelset[4].left.YQ" valueReference="181" description="Derailment quotient Y/Q, positive when the wheel pushes its rail outwards" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Ratio" unit="1"/>
     </ScalarVariable>
+    <!-- index 183 -->
+    <ScalarVariable name="wheelset[4].left.contact_angle" valueReference="182" description="Contact angle, positive when the normal force on the wheel points towards the track centre" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Angle" unit="rad"/>
+    </ScalarVariable>
+    <!-- index 184 -->
+    <ScalarVariable name="wheelset[4].left.r" valueReference="183" description="Rolling radius at the contact point" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Length" unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- index 185 -->
+    <ScalarVariable name="wheelset[4].left.flange.N" valueReference="184" description="Normal force of a second (flange) contact point (zero with the constraint contact, which keeps one point per wheel)" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Force" unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- index 186 -->
+    <ScalarVariable name="wheelset[4].left.points" valueReference="185" description="Number of contact points of the wheel within 0.1 mm of touching" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
     <!-- index 187 -->
-    <ScalarVariable name="wheelset[4].left.creepage.y" valueReference="186" description="Lateral creepage" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[4].left.creepage.x" valueReference="186" description="Longitudinal creepage" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Ratio" unit="1"/>
     </ScalarVariable>
     <!-- index 188 -->
-    <ScalarVariable name="wheelset[4].left.creepage.spin" valueReference="187" description="Spin creepage" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="SpinCreepage" unit="1/m"/>
-    </ScalarVariable>
-    <!-- index 189 -->
-    <ScalarVariable name="wheelset[4].left.dQQ" valueReference="188" description="Wheel unloading (Q0 - Q)/Q0, Q0 the static wheel load" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[4].left.creepage.y" valueReference="187" description="Lateral creepage" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Ratio" unit="1"/>
     </ScalarVariable>
+    <!-- index 189 -->
+    <ScalarVariable name="wheelset[4].left.creepage.spin" valueReference="188" description="Spin creepage" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="SpinCreepage" unit="1/m"/>
+    </ScalarVariable>
     <!-- index 190 -->
-    <ScalarVariable name="wheelset[4].left.nadal_limit" valueReference="189" description="Nadal&apos;s limit (tan d - mu)/(1 + mu tan d) at the current contact angle d" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[4].left.dQQ" valueReference="189" description="Wheel unloading (Q0 - Q)/Q0, Q0 the static wheel load" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Ratio" unit="1"/>
     </ScalarVariable>
     <!-- index 191 -->
-    <ScalarVariable name="wheelset[4].left.YQ_2m" valueReference="190" description="Y/Q as its sliding mean over the last 2 m travelled (EN 14363)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[4].left.nadal_limit" valueReference="190" description="Nadal&apos;s limit (tan d - mu)/(1 + mu tan d) at the current contact angle d" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Ratio" unit="1"/>
     </ScalarVariable>
     <!-- index 192 -->
-    <ScalarVariable name="wheelset[4].right.N" valueReference="191" description="Normal force of the rail on the wheel" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="Force" unit="N" displayUnit="kN"/>
+    <ScalarVariable name="wheelset[4].left.YQ_2m" valueReference="191" description="Y/Q as its sliding mean over the last 2 m travelled (EN 14363)" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Ratio" unit="1"/>
     </ScalarVariable>
     <!-- index 193 -->
-    <ScalarVariable name="wheelset[4].right.Y" valueReference="192" description="Lateral force of the rail on the wheel, track frame, positive to the left" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[4].right.N" valueReference="192" description="Normal force of the rail on the wheel" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Force" unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 194 -->
-    <ScalarVariable name="wheelset[4].right.Q" valueReference="193" description="Vertical force of the rail on the wheel, track frame, positive upwards (wheel load)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[4].right.Y" valueReference="193" description="Lateral force of the rail on the wheel, track frame, positive to the left" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Force" unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 195 -->
-    <ScalarVariable name="wheelset[4].right.Fx" valueReference="194" description="Longitudinal creep force of the rail on the wheel, positive forwards" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[4].right.Q" valueReference="194" description="Vertical force of the rail on the wheel, track frame, positive upwards (wheel load)" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Force" unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 196 -->
-    <ScalarVariable name="wheelset[4].right.YQ" valueReference="195" description="Derailment quotient Y/Q, positive when the wheel pushes its rail outwards" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="Ratio" unit="1"/>
-    </ScalarVariable>
-    <!-- index 197 -->
-    <ScalarVariable name="wheelset[4].right.contact_angle" valueReference="196" description="Contact angle, positive when the normal force on the wheel points towards the track centre" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="Angle" unit="rad"/>
-    </ScalarVariable>
-    <!-- index 198 -->
-    <ScalarVariable name="wheelset[4].right.r" valueReference="197" description="Rolling radius at the contact point" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="Length" unit="m" displayUnit="mm"/>
-    </ScalarVariable>
-    <!-- index 199 -->
-    <ScalarVariable name="wheelset[4].right.flange.N" valueReference="198" description="Normal force of a second (flange) contact point (zero with the constraint contact, which keeps one point per wheel)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[4].right.Fx" valueReference="195" description="Longitudinal creep force of the rail on the wheel, positive forwards" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Force" unit="N" displayUnit="kN"/>
     </ScalarVariable>
-    <!-- index 200 -->
-    <ScalarVariable name="wheelset[4].right.points" valueReference="199" description="Number of contact points of the wheel within 0.1 mm of touching" causality="output" variability="discrete" initial="calculated">
-      <Integer/>
-    </ScalarVariable>
-    <!-- index 201 -->
-    <ScalarVariable name="wheelset[4].right.creepage.x" valueReference="200" description="Longitudinal creepage" causality="output" variability="continuous" initial="calculated">
+    <!-- index 197 -->
+    <ScalarVariable name="wheelset[4].right.YQ" valueReference="196" description="Derailment quotient Y/Q, positive when the wheel pushes its rail outwards" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Ratio" unit="1"/>
     </ScalarVariable>
+    <!-- index 198 -->
+    <ScalarVariable name="wheelset[4].right.contact_angle" valueReference="197" description="Contact angle, positive when the normal force on the wheel points towards the track centre" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Angle" unit="rad"/>
+    </ScalarVariable>
+    <!-- index 199 -->
+    <ScalarVariable name="wheelset[4].right.r" valueReference="198" description="Rolling radius at the contact point" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Length" unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- index 200 -->
+    <ScalarVariable name="wheelset[4].right.flange.N" valueReference="199" description="Normal force of a second (flange) contact point (zero with the constraint contact, which keeps one point per wheel)" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Force" unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- index 201 -->
+    <ScalarVariable name="wheelset[4].right.points" valueReference="200" description="Number of contact points of the wheel within 0.1 mm of touching" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
     <!-- index 202 -->
-    <ScalarVariable name="wheelset[4].right.creepage.y" valueReference="201" description="Lateral creepage" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[4].right.creepage.x" valueReference="201" description="Longitudinal creepage" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Ratio" unit="1"/>
     </ScalarVariable>
     <!-- index 203 -->
-    <ScalarVariable name="wheelset[4].right.creepage.spin" valueReference="202" description="Spin creepage" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="SpinCreepage" unit="1/m"/>
-    </ScalarVariable>
-    <!-- index 204 -->
-    <ScalarVariable name="wheelset[4].right.dQQ" valueReference="203" description="Wheel unloading (Q0 - Q)/Q0, Q0 the static wheel load" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[4].right.creepage.y" valueReference="202" description="Lateral creepage" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Ratio" unit="1"/>
     </ScalarVariable>
+    <!-- index 204 -->
+    <ScalarVariable name="wheelset[4].right.creepage.spin" valueReference="203" description="Spin creepage" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="SpinCreepage" unit="1/m"/>
+    </ScalarVariable>
     <!-- index 205 -->
-    <ScalarVariable name="wheelset[4].right.nadal_limit" valueReference="204" description="Nadal&apos;s limit (tan d - mu)/(1 + mu tan d) at the current contact angle d" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[4].right.dQQ" valueReference="204" description="Wheel unloading (Q0 - Q)/Q0, Q0 the static wheel load" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Ratio" unit="1"/>
     </ScalarVariable>
     <!-- index 206 -->
-    <ScalarVariable name="wheelset[4].right.YQ_2m" valueReference="205" description="Y/Q as its sliding mean over the last 2 m travelled (EN 14363)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[4].right.nadal_limit" valueReference="205" description="Nadal&apos;s limit (tan d - mu)/(1 + mu tan d) at the current contact angle d" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Ratio" unit="1"/>
     </ScalarVariable>
     <!-- index 207 -->
-    <ScalarVariable name="derailment.nadal_margin" valueReference="206" description="Smallest margin of any wheel to Nadal&apos;s limit at the flange angle, limit - Y/Q (negative: flange climb possible)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[4].right.YQ_2m" valueReference="206" description="Y/Q as its sliding mean over the last 2 m travelled (EN 14363)" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Ratio" unit="1"/>
     </ScalarVariable>
     <!-- index 208 -->
-    <ScalarVariable name="derailment.YQ_2m" valueReference="207" description="Largest 2 m sliding mean of Y/Q of any wheel (EN 14363: at most 0.8 on curves of radius 250 m and more)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="derailment.nadal_margin" valueReference="207" description="Smallest margin of any wheel to Nadal&apos;s limit at the flange angle, limit - Y/Q (negative: flange climb possible)" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Ratio" unit="1"/>
     </ScalarVariable>
     <!-- index 209 -->
-    <ScalarVariable name="derailment.prudhomme_margin" valueReference="208" description="Smallest margin of any wheelset to Prud&apos;homme&apos;s limit" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="Force" unit="N" displayUnit="kN"/>
+    <ScalarVariable name="derailment.YQ_2m" valueReference="208" description="Largest 2 m sliding mean of Y/Q of any wheel (EN 14363: at most 0.8 on curves of radius 250 m and more)" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Ratio" unit="1"/>
     </ScalarVariable>
     <!-- index 210 -->
-    <ScalarVariable name="bogie[1].acc_y" valueReference="209" description="Lateral acceleration of the bogie frame&apos;s centre of gravity in the track frame (the instability criterion)" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="Acceleration" unit="m/s2"/>
+    <ScalarVariable name="derailment.prudhomme_margin" valueReference="209" description="Smallest margin of any wheelset to Prud&apos;homme&apos;s limit" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Force" unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 211 -->
-    <ScalarVariable name="bogie[2].acc_y" valueReference="210" description="Lateral acceleration of the bogie frame&apos;s centre of gravity in the track frame (the instability criterion)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="bogie[1].acc_y" valueReference="210" description="Lateral acceleration of the bogie frame&apos;s centre of gravity in the track frame (the instability criterion)" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Acceleration" unit="m/s2"/>
     </ScalarVariable>
     <!-- index 212 -->
-    <ScalarVariable name="carbody.acc_y.front" valueReference="211" description="Lateral acceleration of the carbody floor (over the front bogie, at the centre, over the rear bogie) in the track frame" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="bogie[2].acc_y" valueReference="211" description="Lateral acceleration of the bogie frame&apos;s centre of gravity in the track frame (the instability criterion)" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Acceleration" unit="m/s2"/>
     </ScalarVariable>
     <!-- index 213 -->
-    <ScalarVariable name="carbody.acc_z.front" valueReference="212" description="Vertical acceleration of the carbody floor in the track frame" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="carbody.acc_y.front" valueReference="212" description="Lateral acceleration of the carbody floor (over the front bogie, at the centre, over the rear bogie) in the track frame" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Acceleration" unit="m/s2"/>
     </ScalarVariable>
     <!-- index 214 -->
-    <ScalarVariable name="carbody.acc_y.centre" valueReference="213" description="Lateral acceleration of the carbody floor (over the front bogie, at the centre, over the rear bogie) in the track frame" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="carbody.acc_z.front" valueReference="213" description="Vertical acceleration of the carbody floor in the track frame" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Acceleration" unit="m/s2"/>
     </ScalarVariable>
     <!-- index 215 -->
-    <ScalarVariable name="carbody.acc_z.centre" valueReference="214" description="Vertical acceleration of the carbody floor in the track frame" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="carbody.acc_y.centre" valueReference="214" description="Lateral acceleration of the carbody floor (over the front bogie, at the centre, over the rear bogie) in the track frame" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Acceleration" unit="m/s2"/>
     </ScalarVariable>
     <!-- index 216 -->
-    <ScalarVariable name="carbody.acc_y.rear" valueReference="215" description="Lateral acceleration of the carbody floor (over the front bogie, at the centre, over the rear bogie) in the track frame" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="carbody.acc_z.centre" valueReference="215" description="Vertical acceleration of the carbody floor in the track frame" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Acceleration" unit="m/s2"/>
     </ScalarVariable>
     <!-- index 217 -->
-    <ScalarVariable name="carbody.acc_z.rear" valueReference="216" description="Vertical acceleration of the carbody floor in the track frame" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="carbody.acc_y.rear" valueReference="216" description="Lateral acceleration of the carbody floor (over the front bogie, at the centre, over the rear bogie) in the track frame" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Acceleration" unit="m/s2"/>
     </ScalarVariable>
     <!-- index 218 -->
-    <ScalarVariable name="carbody.y" valueReference="217" description="Lateral displacement of the carbody&apos;s centre of gravity relative to the track" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="Length" unit="m" displayUnit="mm"/>
+    <ScalarVariable name="carbody.acc_z.rear" valueReference="217" description="Vertical acceleration of the carbody floor in the track frame" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Acceleration" unit="m/s2"/>
     </ScalarVariable>
     <!-- index 219 -->
-    <ScalarVariable name="carbody.z" valueReference="218" description="Vertical displacement of the carbody&apos;s centre of gravity from its static position" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="carbody.y" valueReference="218" description="Lateral displacement of the carbody&apos;s centre of gravity relative to the track" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Length" unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- index 220 -->
-    <ScalarVariable name="carbody.roll" valueReference="219" description="Roll of the carbody relative to the track" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="Angle" unit="rad"/>
+    <ScalarVariable name="carbody.z" valueReference="219" description="Vertical displacement of the carbody&apos;s centre of gravity from its static position" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Length" unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- index 221 -->
-    <ScalarVariable name="carbody.pitch" valueReference="220" description="Pitch of the carbody relative to the track" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="carbody.roll" valueReference="220" description="Roll of the carbody relative to the track" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Angle" unit="rad"/>
     </ScalarVariable>
     <!-- index 222 -->
-    <ScalarVariable name="carbody.yaw" valueReference="221" description="Yaw of the carbody relative to the track" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="carbody.pitch" valueReference="221" description="Pitch of the carbody relative to the track" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Angle" unit="rad"/>
     </ScalarVariable>
     <!-- index 223 -->
-    <ScalarVariable name="pantograph.base_z" valueReference="222" description="Vertical displacement of the pantograph base on the roof from its static position, track frame (for the PantographCatenary FMU)" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="Length" unit="m" displayUnit="mm"/>
+    <ScalarVariable name="carbody.yaw" valueReference="222" description="Yaw of the carbody relative to the track" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Angle" unit="rad"/>
     </ScalarVariable>
     <!-- index 224 -->
-    <ScalarVariable name="pantograph.base_vz" valueReference="223" description="Vertical velocity of the pantograph base, track frame" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="Velocity" unit="m/s" displayUnit="km/h"/>
+    <ScalarVariable name="pantograph.base_z" valueReference="223" description="Vertical displacement of the pantograph base on the roof from its static position, track frame (for the PantographCatenary FMU)" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Length" unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- index 225 -->
-    <ScalarVariable name="vehicle.s" valueReference="224" description="Station of the vehicle&apos;s reference point along the track" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="Length" unit="m" displayUnit="mm"/>
-    </ScalarVariable>
-    <!-- index 226 -->
-    <ScalarVariable name="vehicle.speed" valueReference="225" description="Forward speed of the vehicle" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="pantograph.base_vz" valueReference="224" description="Vertical velocity of the pantograph base, track frame" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Velocity" unit="m/s" displayUnit="km/h"/>
     </ScalarVariable>
-    <!-- index 227 -->
-    <ScalarVariable name="vehicle.position.x" valueReference="226" description="Global position of the carbody&apos;s centre of gravity (origin at s = 0, x along the initial track direction, z up)" causality="output" variability="continuous" initial="calculated">
+    <!-- index 226 -->
+    <ScalarVariable name="vehicle.s" valueReference="225" description="Station of the vehicle&apos;s reference point along the track" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Length" unit="m" displayUnit="mm"/>
     </ScalarVariable>
+    <!-- index 227 -->
+    <ScalarVariable name="vehicle.speed" valueReference="226" description="Forward speed of the vehicle" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Velocity" unit="m/s" displayUnit="km/h"/>
+    </ScalarVariable>
     <!-- index 228 -->
-    <ScalarVariable name="vehicle.position.y" valueReference="227" description="Global position of the carbody&apos;s centre of gravity (origin at s = 0, x along the initial track direction, z up)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="vehicle.position.x" valueReference="227" description="Global position of the carbody&apos;s centre of gravity (origin at s = 0, x along the initial track direction, z up)" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Length" unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- index 229 -->
-    <ScalarVariable name="vehicle.position.z" valueReference="228" description="Global position of the carbody&apos;s centre of gravity (origin at s = 0, x along the initial track direction, z up)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="vehicle.position.y" valueReference="228" description="Global position of the carbody&apos;s centre of gravity (origin at s = 0, x along the initial track direction, z up)" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Length" unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- index 230 -->
+    <ScalarVariable name="vehicle.position.z" valueReference="229" description="Global position of the carbody&apos;s centre of gravity (origin at s = 0, x along the initial track direction, z up)" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Length" unit="m" displayUnit="mm"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="59" dependencies="" dependenciesKind=""/>
       <Unknown index="60" dependencies="" dependenciesKind=""/>
-      <Unknown index="61" dependencies="1 2 7 8 11 12 13 14" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="62" dependencies="" dependenciesKind=""/>
-      <Unknown index="63" dependencies="1 2 7 8 11 12 13 14" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="65" dependencies="1 2 7 8 11 12 13 14" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="61" dependencies="" dependenciesKind=""/>
+      <Unknown index="62" dependencies="1 2 7 8 11 12 13 14" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="63" dependencies="" dependenciesKind=""/>
+      <Unknown index="64" dependencies="1 2 7 8 11 12 13 14" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="66" dependencies="1 2 7 8 11 12 13 14" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="67" dependencies="1 2 7 8 11 12 13 14" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="68" dependencies="1 2 7 8 11 12 13 14" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
@@ -1039,8 +1042,8 @@
       <Unknown index="77" dependencies="1 2 7 8 11 12 13 14" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="78" dependencies="1 2 7 8 11 12 13 14" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="79" dependencies="1 2 7 8 11 12 13 14" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="80" dependencies="" dependenciesKind=""/>
-      <Unknown index="81" dependencies="1 2 7 8 11 12 13 14" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="80" dependencies="1 2 7 8 11 12 13 14" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="81" dependencies="" dependenciesKind=""/>
       <Unknown index="82" dependencies="1 2 7 8 11 12 13 14" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="83" dependencies="1 2 7 8 11 12 13 14" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="84" dependencies="1 2 7 8 11 12 13 14" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
@@ -1054,13 +1057,13 @@
       <Unknown index="92" dependencies="1 2 7 8 11 12 13 14" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="93" dependencies="1 2 7 8 11 12 13 14" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="94" dependencies="1 2 7 8 11 12 13 14" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="95" dependencies="" dependenciesKind=""/>
+      <Unknown index="95" dependencies="1 2 7 8 11 12 13 14" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="96" dependencies="" dependenciesKind=""/>
       <Unknown index="97" dependencies="" dependenciesKind=""/>
-      <Unknown index="98" dependencies="1 3 7 8 15 16 17 18" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="99" dependencies="" dependenciesKind=""/>
-      <Unknown index="100" dependencies="1 3 7 8 15 16 17 18" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="102" dependencies="1 3 7 8 15 16 17 18" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="98" dependencies="" dependenciesKind=""/>
+      <Unknown index="99" dependencies="1 3 7 8 15 16 17 18" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="100" dependencies="" dependenciesKind=""/>
+      <Unknown index="101" dependencies="1 3 7 8 15 16 17 18" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="103" dependencies="1 3 7 8 15 16 17 18" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="104" dependencies="1 3 7 8 15 16 17 18" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="105" dependencies="1 3 7 8 15 16 17 18" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
@@ -1075,8 +1078,8 @@
       <Unknown index="114" dependencies="1 3 7 8 15 16 17 18" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="115" dependencies="1 3 7 8 15 16 17 18" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="116" dependencies="1 3 7 8 15 16 17 18" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="117" dependencies="" dependenciesKind=""/>
-      <Unknown index="118" dependencies="1 3 7 8 15 16 17 18" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="117" dependencies="1 3 7 8 15 16 17 18" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="118" dependencies="" dependenciesKind=""/>
       <Unknown index="119" dependencies="1 3 7 8 15 16 17 18" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="120" dependencies="1 3 7 8 15 16 17 18" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="121" dependencies="1 3 7 8 15 16 17 18" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
@@ -1090,13 +1093,13 @@
       <Unknown index="129" dependencies="1 3 7 8 15 16 17 18" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="130" dependencies="1 3 7 8 15 16 17 18" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="131" dependencies="1 3 7 8 15 16 17 18" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="132" dependencies="" dependenciesKind=""/>
+      <Unknown index="132" dependencies="1 3 7 8 15 16 17 18" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="133" dependencies="" dependenciesKind=""/>
       <Unknown index="134" dependencies="" dependenciesKind=""/>
-      <Unknown index="135" dependencies="1 4 7 8 19 20 21 22" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="136" dependencies="" dependenciesKind=""/>
-      <Unknown index="137" dependencies="1 4 7 8 19 20 21 22" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="139" dependencies="1 4 7 8 19 20 21 22" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="135" dependencies="" dependenciesKind=""/>
+      <Unknown index="136" dependencies="1 4 7 8 19 20 21 22" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="137" dependencies="" dependenciesKind=""/>
+      <Unknown index="138" dependencies="1 4 7 8 19 20 21 22" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="140" dependencies="1 4 7 8 19 20 21 22" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="141" dependencies="1 4 7 8 19 20 21 22" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="142" dependencies="1 4 7 8 19 20 21 22" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
@@ -1111,8 +1114,8 @@
       <Unknown index="151" dependencies="1 4 7 8 19 20 21 22" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="152" dependencies="1 4 7 8 19 20 21 22" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="153" dependencies="1 4 7 8 19 20 21 22" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="154" dependencies="" dependenciesKind=""/>
-      <Unknown index="155" dependencies="1 4 7 8 19 20 21 22" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="154" dependencies="1 4 7 8 19 20 21 22" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="155" dependencies="" dependenciesKind=""/>
       <Unknown index="156" dependencies="1 4 7 8 19 20 21 22" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="157" dependencies="1 4 7 8 19 20 21 22" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="158" dependencies="1 4 7 8 19 20 21 22" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
@@ -1126,13 +1129,13 @@
       <Unknown index="166" dependencies="1 4 7 8 19 20 21 22" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="167" dependencies="1 4 7 8 19 20 21 22" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="168" dependencies="1 4 7 8 19 20 21 22" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="169" dependencies="" dependenciesKind=""/>
+      <Unknown index="169" dependencies="1 4 7 8 19 20 21 22" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="170" dependencies="" dependenciesKind=""/>
       <Unknown index="171" dependencies="" dependenciesKind=""/>
-      <Unknown index="172" dependencies="1 5 7 8 23 24 25 26" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="173" dependencies="" dependenciesKind=""/>
-      <Unknown index="174" dependencies="1 5 7 8 23 24 25 26" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="176" dependencies="1 5 7 8 23 24 25 26" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="172" dependencies="" dependenciesKind=""/>
+      <Unknown index="173" dependencies="1 5 7 8 23 24 25 26" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="174" dependencies="" dependenciesKind=""/>
+      <Unknown index="175" dependencies="1 5 7 8 23 24 25 26" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="177" dependencies="1 5 7 8 23 24 25 26" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="178" dependencies="1 5 7 8 23 24 25 26" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="179" dependencies="1 5 7 8 23 24 25 26" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
@@ -1147,8 +1150,8 @@
       <Unknown index="188" dependencies="1 5 7 8 23 24 25 26" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="189" dependencies="1 5 7 8 23 24 25 26" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="190" dependencies="1 5 7 8 23 24 25 26" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="191" dependencies="" dependenciesKind=""/>
-      <Unknown index="192" dependencies="1 5 7 8 23 24 25 26" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="191" dependencies="1 5 7 8 23 24 25 26" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="192" dependencies="" dependenciesKind=""/>
       <Unknown index="193" dependencies="1 5 7 8 23 24 25 26" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="194" dependencies="1 5 7 8 23 24 25 26" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="195" dependencies="1 5 7 8 23 24 25 26" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
@@ -1162,11 +1165,11 @@
       <Unknown index="203" dependencies="1 5 7 8 23 24 25 26" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="204" dependencies="1 5 7 8 23 24 25 26" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="205" dependencies="1 5 7 8 23 24 25 26" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="206" dependencies="" dependenciesKind=""/>
-      <Unknown index="207" dependencies="1 2 3 4 5 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="208" dependencies="" dependenciesKind=""/>
-      <Unknown index="209" dependencies="1 2 3 4 5 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="210" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="206" dependencies="1 5 7 8 23 24 25 26" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="207" dependencies="" dependenciesKind=""/>
+      <Unknown index="208" dependencies="1 2 3 4 5 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="209" dependencies="" dependenciesKind=""/>
+      <Unknown index="210" dependencies="1 2 3 4 5 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="211" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="212" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="213" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
@@ -1174,21 +1177,21 @@
       <Unknown index="215" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="216" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="217" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="218" dependencies="" dependenciesKind=""/>
+      <Unknown index="218" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="219" dependencies="" dependenciesKind=""/>
       <Unknown index="220" dependencies="" dependenciesKind=""/>
       <Unknown index="221" dependencies="" dependenciesKind=""/>
       <Unknown index="222" dependencies="" dependenciesKind=""/>
       <Unknown index="223" dependencies="" dependenciesKind=""/>
-      <Unknown index="224" dependencies="1" dependenciesKind="dependent"/>
-      <Unknown index="225" dependencies="" dependenciesKind=""/>
-      <Unknown index="226" dependencies="1" dependenciesKind="dependent"/>
-      <Unknown index="227" dependencies="" dependenciesKind=""/>
+      <Unknown index="224" dependencies="" dependenciesKind=""/>
+      <Unknown index="225" dependencies="1" dependenciesKind="dependent"/>
+      <Unknown index="226" dependencies="" dependenciesKind=""/>
+      <Unknown index="227" dependencies="1" dependenciesKind="dependent"/>
       <Unknown index="228" dependencies="" dependenciesKind=""/>
       <Unknown index="229" dependencies="" dependenciesKind=""/>
+      <Unknown index="230" dependencies="" dependenciesKind=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="51"/>
       <Unknown index="52"/>
       <Unknown index="53"/>
       <Unknown index="54"/>
@@ -1367,6 +1370,7 @@
       <Unknown index="227"/>
       <Unknown index="228"/>
       <Unknown index="229"/>
+      <Unknown index="230"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

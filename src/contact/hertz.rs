@@ -179,25 +179,42 @@ impl Hertz {
         }
         let ratio = (1.0 + c) / (1.0 - c); // B/A
         // B/A grows monotonically with e; bisect on g = b/a ∈ (0, 1].
-        let f = |g: f64| {
-            let e2 = 1.0 - g * g;
-            let (k, e) = complete_elliptic(e2.sqrt());
-            (e / (g * g) - k) / (k - e)
+        // f(g) = (E/g² − K)/(K − E) with modulus k = √(1 − g²) falls from ∞ to 1 as
+        // g = b/a rises to 1 (smaller g, more eccentric, gives larger B/A). Newton's
+        // method on it from Greenwood's b/a ≈ (A/B)^(2/3), kept inside a bracket that
+        // bisection narrows where a step would leave it: a few elliptic integrals
+        // instead of fifty bisections (the elastic contact calls this for every
+        // contact point at every evaluation).
+        let f = |g: f64| -> (f64, f64) {
+            let k = (1.0 - g * g).sqrt();
+            let (kk, ee) = complete_elliptic(k);
+            let (p, q) = (ee / (g * g) - kk, kk - ee);
+            // dK/dk = E/(k g²) − K/k, dE/dk = (E − K)/k, dk/dg = −g/k.
+            let dk = -g / k;
+            let dkk = (ee / (k * g * g) - kk / k) * dk;
+            let dee = (ee - kk) / k * dk;
+            let dp = dee / (g * g) - 2.0 * ee / (g * g * g) - dkk;
+            (p / q - ratio, (dp * q - p * (dkk - dee)) / (q * q))
         };
         let (mut lo, mut hi) = (1e-9f64, 1.0f64);
+        let mut g = ratio.powf(-2.0 / 3.0).clamp(lo, hi);
         for _ in 0..200 {
-            let mid = 0.5 * (lo + hi);
-            // Smaller g (more eccentric) gives larger B/A.
-            if f(mid) > ratio {
-                lo = mid;
+            let (r, slope) = f(g);
+            if r > 0.0 {
+                lo = g;
             } else {
-                hi = mid;
+                hi = g;
             }
-            if hi - lo < 1e-15 {
+            let mut next = g - r / slope;
+            if !(next > lo && next < hi) {
+                next = 0.5 * (lo + hi);
+            }
+            let done = (next - g).abs() < 1e-15 || hi - lo < 1e-15;
+            g = next;
+            if done {
                 break;
             }
         }
-        let g = 0.5 * (lo + hi);
         let (k, e) = complete_elliptic((1.0 - g * g).sqrt());
         let m = (2.0 * e / (PI * g * g)).cbrt();
         let n = m * g;
@@ -227,6 +244,22 @@ impl Hertz {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The safeguarded Newton iteration solves the defining equation of b/a to
+    /// rounding over the range of curvature ratios, from nearly circular contacts
+    /// (where the equation itself loses digits as K − E → 0) to very elongated ones.
+    #[test]
+    fn eccentricity_solves_its_equation_at_every_ratio() {
+        for i in 1..=80 {
+            let ratio = 10f64.powf(i as f64 / 20.0);
+            let c = (ratio - 1.0) / (ratio + 1.0);
+            let (m, n, _) = Hertz::coefficients_with_approach(c.acos());
+            let g = n / m;
+            let (k, e) = complete_elliptic((1.0 - g * g).sqrt());
+            let got = (e / (g * g) - k) / (k - e);
+            assert!((got - ratio).abs() < 1e-9 * ratio, "B/A = {ratio}: b/a = {g} gives {got}");
+        }
+    }
 
     #[test]
     fn classical_m_n_table() {

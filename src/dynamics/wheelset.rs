@@ -131,6 +131,24 @@ pub enum ContactModel {
     Elastic(Arc<ProfileContact>),
 }
 
+impl ContactModel {
+    /// The contact of real profiles in the formulation named as the FMUs'
+    /// `contact.formulation` parameter: CCF (the contact table), ECF (elastic, the ECF
+    /// table every 0.05 mm and 0.1 mrad, ±2 mrad about the constraint roll, and the
+    /// online search beyond it) or ECF-online (elastic, always the online search).
+    pub fn for_profiles(formulation: &str, mut pc: ProfileContact) -> Result<Self, String> {
+        Ok(match formulation.trim().to_ascii_uppercase().as_str() {
+            "CCF" => ContactModel::Table(Arc::new(pc)),
+            "ECF" => {
+                pc.elastic = ElasticTable::build(&pc.pair, &pc.table, 5e-5, 1e-4, &pc.options);
+                ContactModel::Elastic(Arc::new(pc))
+            }
+            "ECF-ONLINE" => ContactModel::Elastic(Arc::new(pc)),
+            other => return Err(format!("contact.formulation must be CCF, ECF or ECF-online, got '{other}'")),
+        })
+    }
+}
+
 /// The profiles of a wheelset and what their contact needs.
 #[derive(Debug)]
 pub struct ProfileContact {

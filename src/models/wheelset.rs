@@ -3,7 +3,6 @@
 
 use crate::contact::hertz::{Hertz, Material};
 use crate::contact::knife_edge::ConicalKnifeEdge;
-use crate::contact::elastic_table::ElasticTable;
 use crate::contact::Setup;
 use crate::creep::{KalkerLinear, Law};
 use crate::dynamics::wheelset::{
@@ -399,19 +398,8 @@ impl Wheelset {
             let ellipse = Hertz::ellipse(static_wheel_load, 0.5 / r0, 0.5 / r(V::RailHeadRadius), material, material);
             (ContactModel::Conical(ConicalKnifeEdge::new(conicity, r0, e)), Some((ellipse.a, ellipse.b)), ellipse.a, ellipse.b)
         } else {
-            let (mut pc, a, b) = Self::profile_contact(values, resources, material, static_wheel_load)?;
-            let model = match values.string(V::ContactFormulation).trim().to_ascii_uppercase().as_str() {
-                "CCF" => ContactModel::Table(Arc::new(pc)),
-                "ECF" => {
-                    // The ECF table every 0.05 mm and 0.1 mrad, ±2 mrad about the
-                    // constraint roll; the online search beyond.
-                    pc.elastic = ElasticTable::build(&pc.pair, &pc.table, 5e-5, 1e-4, &pc.options);
-                    ContactModel::Elastic(Arc::new(pc))
-                }
-                "ECF-ONLINE" => ContactModel::Elastic(Arc::new(pc)),
-                other => return Err(format!("contact.formulation must be CCF, ECF or ECF-online, got '{other}'")),
-            };
-            (model, None, a, b)
+            let (pc, a, b) = Self::profile_contact(values, resources, material, static_wheel_load)?;
+            (ContactModel::for_profiles(values.string(V::ContactFormulation), pc)?, None, a, b)
         };
         let e = contact.semi_distance();
         let track = Self::track_from(values, resources, e)?;

@@ -94,6 +94,11 @@ pub struct BodyEntry {
     /// rolling radius (from the contact) when omitted.
     #[serde(default)]
     pub height: Option<f64>,
+    /// Wheelset: the body that carries its traction motor (a frame-mounted motor on
+    /// the bogie): the reaction of `traction_torque` acts on it. Omitted, the torque
+    /// has no reaction in the vehicle (as from outside it).
+    #[serde(default)]
+    pub motor: Option<String>,
 }
 
 #[derive(Clone, Copy, Debug, Deserialize, PartialEq, Eq)]
@@ -186,6 +191,8 @@ pub struct Topology {
     pub wheelsets: Vec<usize>,
     pub pantograph: Option<Attachment>,
     pub resistance: Option<(usize, [f64; 3])>,
+    /// The body carrying each wheelset's motor, in the order of `wheelsets`.
+    pub motors: Vec<Option<usize>>,
 }
 
 /// A number from a JSON value that may be a number or an array of three.
@@ -251,6 +258,14 @@ impl VehicleFile {
             inertia(&b.inertia).map_err(|e| format!("{key}.inertia: {e}"))?;
             if !b.x.is_finite() || b.height.is_some_and(|h| !h.is_finite()) {
                 return Err(format!("{key}: x and height must be finite"));
+            }
+            if let Some(m) = &b.motor {
+                if b.role != RoleEntry::Wheelset {
+                    return Err(format!("{key}.motor: only a wheelset is driven by a motor"));
+                }
+                if self.index(m).is_none_or(|j| j == i) {
+                    return Err(format!("{key}.motor: '{m}' names no other body"));
+                }
             }
         }
         for (i, e) in self.elements.iter().enumerate() {
@@ -404,7 +419,8 @@ impl VehicleFile {
             Attachment { body, arm: Vector3::from(p.at) - Vector3::new(bodies[body].x, 0.0, bodies[body].height) }
         });
         let resistance = self.running_resistance.as_ref().map(|r| (self.index(&r.body).unwrap_or(0), [r.a, r.b, r.c]));
-        Ok(Topology { bodies, elements, wheelsets, pantograph, resistance })
+        let motors = wheelsets.iter().map(|&i| self.bodies[i].motor.as_ref().and_then(|m| self.index(m))).collect();
+        Ok(Topology { bodies, elements, wheelsets, pantograph, resistance, motors })
     }
 }
 

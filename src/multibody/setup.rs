@@ -22,6 +22,9 @@ pub struct Options {
     /// The contact of the file, or the caller's.
     pub contact: Option<ContactEntry>,
     pub law: Law,
+    /// Contact formulation of real profiles: CCF, ECF or ECF-online (see
+    /// [`ContactModel::for_profiles`]).
+    pub formulation: String,
     pub mu: f64,
     pub material: Material,
     /// Transverse radius of the rail head, for the fixed ellipse of conical wheels [m].
@@ -39,6 +42,7 @@ impl Default for Options {
         Options {
             contact: None,
             law: Law::Linear,
+            formulation: "CCF".into(),
             mu: 0.36,
             material: Material { young: 2.1e11, poisson: 0.28 },
             rail_head_radius: 0.3,
@@ -77,7 +81,11 @@ pub fn build(file: &VehicleFile, base: &Path, options: &Options) -> Result<Vehic
     let weight: f64 = topology.bodies.iter().map(|b| b.mass).sum::<f64>() * options.gravity;
     let wheel_load = weight / (2.0 * topology.wheelsets.len() as f64);
     let material = options.material;
-    let (contact, fixed) = if c.wheel.trim().eq_ignore_ascii_case("conical") {
+    let conical = c.wheel.trim().eq_ignore_ascii_case("conical");
+    if conical && !options.formulation.trim().eq_ignore_ascii_case("CCF") {
+        return Err(format!("contact.formulation = {} needs real profiles; conical wheels have the constraint contact only", options.formulation));
+    }
+    let (contact, fixed) = if conical {
         // Hertz at the static load: the wheel curved 1/r0 along the rolling direction,
         // the rail head crowned with its radius across.
         let e = Hertz::ellipse(wheel_load, 0.5 / c.radius, 0.5 / options.rail_head_radius, material, material);
@@ -87,15 +95,20 @@ pub fn build(file: &VehicleFile, base: &Path, options: &Options) -> Result<Vehic
         let rail = profile(&c.rail, Kind::Rail, base, "contact.rail")?;
         let setup = Setup { gauge: c.gauge, flange_back: c.flange_back, inclination: c.inclination, radius_left: c.radius, radius_right: c.radius, ..Setup::default() };
         let pc = ProfileContact::build(wheel, &rail, setup, options.limit_y, material)?;
-        (ContactModel::Table(Arc::new(pc)), None)
+        (ContactModel::for_profiles(&options.formulation, pc)?, None)
     };
     let creep = CreepModel::new(options.law, material.shear_modulus(), material.poisson, fixed);
     let wheelsets = topology
         .wheelsets
         .iter()
-        .map(|&body| WheelRail::new(body, contact.clone(), creep.clone(), options.mu, options.irregularities.clone(), options.rail_distance))
-        .collect::<Result<Vec<_>, _>>()?;
+        .map(|&body| {
+            let mut w = WheelRail::new(body, contact.clone(), creep.clone(), options.mu, options.irregularities.clone(), options.rail_distance)?;
+            w.set_static_load(wheel_load)?;
+            Ok(w)
+        })
+        .collect::<Result<Vec<_>, String>>()?;
     let resistance = topology.resistance;
+    let motors = topology.motors;
     let mut vehicle = Vehicle::new(
         file.name.clone(),
         topology.bodies,
@@ -107,6 +120,7 @@ pub fn build(file: &VehicleFile, base: &Path, options: &Options) -> Result<Vehic
     )?;
     vehicle.floor_height = file.floor_height.unwrap_or(1.2);
     vehicle.resistance = resistance;
+    vehicle.motors = motors;
     super::statics::settle(&mut vehicle)?;
     Ok(vehicle)
 }

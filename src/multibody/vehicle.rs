@@ -21,15 +21,16 @@ use std::cell::RefCell;
 /// continuous through standstill.
 const MIN_RESISTANCE_SPEED: f64 = 0.1;
 
-/// The coordinates of every body: the arc length free or prescribed, a wheelset's z
-/// and roll dependent, every other one free; and their number.
-fn layout(contact_of: &[Option<usize>], free_longitudinal: bool) -> (Vec<[Coordinate; 6]>, usize) {
+/// The coordinates of every body: the arc length free or prescribed, z and roll of a
+/// wheelset on constraint contact (`constrained`) dependent, every other one free;
+/// and their number.
+fn layout(constrained: &[bool], free_longitudinal: bool) -> (Vec<[Coordinate; 6]>, usize) {
     let mut n_free = 0;
-    let coordinates = (0..contact_of.len())
+    let coordinates = (0..constrained.len())
         .map(|b| {
             std::array::from_fn(|i| match i {
                 S if !free_longitudinal => Coordinate::Prescribed,
-                Z | ROLL if contact_of[b].is_some() => Coordinate::Dependent,
+                Z | ROLL if constrained[b] => Coordinate::Dependent,
                 _ => {
                     n_free += 1;
                     Coordinate::Free(n_free - 1)
@@ -98,6 +99,9 @@ pub struct Vehicle {
     /// Running resistance F = a + b v + c v² (Davis) on a body, against its motion along
     /// the track: (body, [a, b, c]).
     pub resistance: Option<(usize, [f64; 3])>,
+    /// The body carrying each wheelset's traction motor, which takes the torque's
+    /// reaction (None: no reaction in the vehicle).
+    pub motors: Vec<Option<usize>>,
     free_longitudinal: bool,
     coordinates: Vec<[Coordinate; 6]>,
     /// The contact of each body, if it is a wheelset.
@@ -139,7 +143,8 @@ impl Vehicle {
             }
             *slot = Some(k);
         }
-        let (coordinates, n_free) = layout(&contact_of, false);
+        let constrained: Vec<bool> = contact_of.iter().map(|c| c.is_some_and(|k| !wheelsets[k].is_elastic())).collect();
+        let (coordinates, n_free) = layout(&constrained, false);
         let cursors = RefCell::new(vec![TrackCursor::default(); bodies.len()]);
         Ok(Vehicle {
             name,
@@ -151,6 +156,7 @@ impl Vehicle {
             gravity,
             floor_height: 1.2,
             resistance: None,
+            motors: vec![],
             free_longitudinal: false,
             coordinates,
             contact_of,
@@ -166,7 +172,8 @@ impl Vehicle {
         let (q, qd) = self.body_states(x, speed);
         let station = self.station(x);
         self.free_longitudinal = free;
-        (self.coordinates, self.n_free) = layout(&self.contact_of, free);
+        let constrained: Vec<bool> = self.contact_of.iter().map(|c| c.is_some_and(|k| !self.wheelsets[k].is_elastic())).collect();
+        (self.coordinates, self.n_free) = layout(&constrained, free);
         self.state_of(&q, &qd, station)
     }
 
@@ -204,6 +211,24 @@ impl Vehicle {
             }
         }
         x
+    }
+
+    /// State x with every wheelset on elastic contact seated on its rails at its lateral
+    /// displacement and yaw: the z and roll at which each wheel carries its static load
+    /// (their rates those of the contact geometry); CCF wheelsets follow their rails
+    /// anyway.
+    pub fn seat_on_rails(&self, x: &DVector<f64>, speed: f64) -> DVector<f64> {
+        let (mut q, mut qd) = self.body_states(x, speed);
+        for w in self.wheelsets.iter().filter(|w| w.is_elastic()) {
+            let b = w.body;
+            if let Some(c) = w.constraint(q[b][Y], qd[b][Y], q[b][S], qd[b][S], &[0.0; 3]) {
+                (q[b][Z], q[b][ROLL], qd[b][Z], qd[b][ROLL]) = (c.z - w.approach(), c.roll, c.z_rate, c.roll_rate);
+            }
+            if let Some((z, roll)) = w.seat(q[b][Y], q[b][YAW], &[0.0; 3]) {
+                (q[b][Z], q[b][ROLL]) = (z, roll);
+            }
+        }
+        self.state_of(&q, &qd, self.station(x))
     }
 
     /// The station of the vehicle's reference point: prescribed, or where the first
@@ -276,7 +301,7 @@ impl Vehicle {
                     Coordinate::Dependent => {}
                 }
             }
-            if let Some(k) = self.contact_of[b] {
+            if let Some(k) = self.contact_of[b].filter(|&k| !self.wheelsets[k].is_elastic()) {
                 let offset = inputs.rails.get(k).copied().unwrap_or_default();
                 let c = self.wheelsets[k]
                     .constraint(q[b][Y], qd[b][Y], q[b][S], qd[b][S], &offset)
@@ -288,10 +313,17 @@ impl Vehicle {
             motions.push(body.motion(&frame, &q[b], &qd[b]));
         }
         drop(cursors);
-        let (wrenches, states) = self.applied(&motions, inputs);
+        let (mut wrenches, states) = self.applied(&motions, inputs);
+        let mut contacts = vec![ContactOutputs::default(); self.wheelsets.len()];
+        for (k, w) in self.wheelsets.iter().enumerate().filter(|(_, w)| w.is_elastic()) {
+            let offset = inputs.rails.get(k).copied().unwrap_or_default();
+            let (wrench, out) = w.elastic(&motions[w.body], &q[w.body], &qd[w.body], &offset).ok_or("no elastic contact")?;
+            wrenches[w.body].force += wrench.force;
+            wrenches[w.body].moment += wrench.moment;
+            contacts[k] = out;
+        }
         let mut dx = DVector::zeros(2 * n + 1);
         let mut qdd = vec![Coords::zeros(); nb];
-        let mut contacts = vec![ContactOutputs::default(); self.wheelsets.len()];
         for (b, body) in self.bodies.iter().enumerate() {
             let m = &motions[b];
             let mass = body.mass_matrix(m);
@@ -350,8 +382,14 @@ impl Vehicle {
         }
         for (k, w) in self.wheelsets.iter().enumerate() {
             let torque = inputs.torques.get(k).copied().unwrap_or(0.0);
-            let m = &motions[w.body];
-            wrenches[w.body].moment += m.rotation.column(1) * torque;
+            let axle = motions[w.body].rotation.column(1) * torque;
+            wrenches[w.body].moment += axle;
+            // The motor's stator takes the reaction about the same axis: an internal
+            // torque pair, which pitches the bogie frame and shifts load between its
+            // axles.
+            if let Some(&Some(b)) = self.motors.get(k) {
+                wrenches[b].moment -= axle;
+            }
         }
         (wrenches, states)
     }

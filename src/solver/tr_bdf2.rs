@@ -27,6 +27,10 @@ const W: f64 = SQRT2 / 4.0;
 const BHAT: [f64; 3] = [(1.0 - W) / 3.0, (3.0 * W + 1.0) / 3.0, D / 3.0];
 const B: [f64; 3] = [W, W, D];
 const MAX_NEWTON: usize = 7;
+/// The finite-difference increments of the Jacobian are 1e-7 of a component or of
+/// this multiple of its error scale: well above the noise of an iterative model (a
+/// contact search converged to 1e-9 m), well below the scale of its nonlinearity.
+const FD_SCALE: f64 = 100.0;
 /// Newton stops when the estimated remaining error θ/(1−θ)·‖Δ‖ is below this
 /// fraction of the tolerance (Hairer & Wanner, Solving ODEs II, §IV.8, κ).
 const KAPPA: f64 = 0.03;
@@ -237,7 +241,7 @@ where
         self.stats.evaluations += x.len() as u64 + 1;
         let f0 = sys.rhs(x);
         for j in 0..x.len() {
-            let delta = 1e-7 * x[j].abs().max(self.scale[j]);
+            let delta = 1e-7 * x[j].abs().max(FD_SCALE * self.scale[j]);
             let mut xp = x.clone();
             xp[j] += delta;
             let fp = sys.rhs(&xp);

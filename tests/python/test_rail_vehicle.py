@@ -73,6 +73,69 @@ def test_static_wheel_loads_are_the_weight_shares(make, vehicle):
     assert v.get1("wheelset[1].prudhomme_limit") == pytest.approx(10e3 + 2 * total / 8 / 3, rel=1e-3)
 
 
+@pytest.mark.parametrize("formulation", ["ECF", "ECF-online"])
+def test_elastic_contact_carries_the_static_loads(make, vehicle, formulation):
+    """The elastic contact (z and roll of each wheelset free, Hertz penetration of every
+    contact point): the nominal configuration sinks each wheelset by the Hertz approach
+    of its static load, so the vehicle starts at rest on its wheels with the weight
+    shares (0.1 %), on the ECF table and through the online search, and stays there
+    running (a wrong approach would drop or throw the wheelsets on their 240 Hz
+    contact springs). At the start the vertical share of the spin creep forces, which
+    the approach leaves out, is not yet balanced (0.13 %); the wheelsets settle within
+    a few milliseconds to the weight shares to 10⁻⁶. (The centred S1002 sunk into
+    UIC60 at 1:40 touches a second tread zone too: two points per wheel.)"""
+    v = make(formulation).init({"contact.formulation": formulation})
+    total = sum(masses(vehicle).values()) * G
+    names = [f"{w}.Q" for w in WHEELS]
+    q = v.run(0.3, 1e-3, names)
+    np.testing.assert_allclose(q, total / 8, rtol=3e-3)
+    np.testing.assert_allclose(q[-100:].mean(axis=0), total / 8, rtol=1e-6)
+
+
+def test_elastic_contact_curves_as_the_constraint_contact(make):
+    """Steady curving (R = 1200 m, 150 mm cant, 40 m/s) with the elastic contact on the
+    ECF table gives the constraint contact's response: the leading wheelset's lateral
+    displacement and track shift force within 1 %, every wheel load within 0.5 %."""
+    start = {"speed": 40.0, "track.radius": 1200.0, "track.superelevation": 0.15}
+    names = ["wheelset[1].y", "wheelset[1].sumY", *(f"{w}.Q" for w in WHEELS)]
+    ccf = make("ccf").init(start).run(1.0, 1e-3, names)[-1]
+    ecf = make("ecf").init({**start, "contact.formulation": "ECF"}).run(1.0, 1e-3, names)[-1]
+    assert ecf[0] == pytest.approx(ccf[0], rel=0.01), f"y1 {ecf[0] * 1e3:.3f} vs {ccf[0] * 1e3:.3f} mm"
+    assert ecf[1] == pytest.approx(ccf[1], rel=0.01), f"ΣY1 {ecf[1]:.0f} vs {ccf[1]:.0f} N"
+    np.testing.assert_allclose(ecf[2:], ccf[2:], rtol=5e-3)
+
+
+@pytest.mark.parametrize("motor", [True, False], ids=["motor on the bogie", "no reaction"])
+def test_traction_reaction_shifts_load_between_the_axles(make, vehicle, tmp_path, motor):
+    """A bogie with both axles driven by frame-mounted motors (the vehicle file's
+    `motor`), axlebox springs at axle height: the motors' reaction 2T pitches the frame,
+    and its vertical springs at ±a hand the leading axle T/a less load and the trailing
+    one T/a more (the rail's traction forces act through the wheelsets' centres, which
+    the prescribed forward motion holds). Without a reaction in the vehicle, no load
+    moves."""
+    a, r, torque = 1.28, 0.46, 2000.0
+    body = lambda name, x: {"name": name, "role": "wheelset", "mass": 1813, "inertia": [1120, 112, 1120], "x": x, **({"motor": "bogie"} if motor else {})}
+    spring = lambda name, x: {"name": name, "type": "spring_damper", "between": ["bogie", name.replace("primary", "wheelset")], "at": [x, 1.0, r], "mirror": True,
+                              "stiffness": [31.391e6, 3.884e6, 1.22e6], "damping": [15e3, 2e3, 4e3]}
+    bogie = {
+        "name": "motor bogie",
+        "bodies": [{"name": "bogie", "role": "bogie", "mass": 2615, "inertia": [1722, 1476, 3067], "x": 0.0, "height": r}, body("wheelset1", a), body("wheelset2", -a)],
+        "elements": [spring("primary1", a), spring("primary2", -a)],
+        "contact": vehicle["contact"],
+    }
+    path = tmp_path / "bogie.json"
+    path.write_text(json.dumps(bogie))
+    v = make().init({"vehicle.file": str(path), "speed": 10.0, "traction_torque[1]": torque, "traction_torque[2]": torque})
+    axle = [f"wheelset[{i}].{side}.Q" for i in (1, 2) for side in ("left", "right")]
+    q = v.run(2.0, 1e-3, axle)[-1]
+    front, rear = q[0] + q[1], q[2] + q[3]
+    weight = (2615 + 2 * 1813) * G
+    assert front + rear == pytest.approx(weight, rel=1e-4)
+    shift = (rear - front) / 2
+    expected = torque / a if motor else 0.0
+    assert shift == pytest.approx(expected, abs=0.01 * torque / a), f"{shift:.1f} N vs {expected:.1f} N"
+
+
 def test_pantograph_force_lowers_the_roof_by_the_springs_in_series(make, vehicle):
     """1 kN on the roof right over the rear bogie: the rigid carbody hands all of it to
     that bogie's two secondary springs, and the bogie to its four axlebox springs, so

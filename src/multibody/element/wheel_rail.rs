@@ -19,10 +19,21 @@
 //! component), on a knife edge the yawed cone's. Creepages are the velocity of the
 //! wheel's material point at the contact over the rolling speed, v = ṙ + ω × ρ
 //! (absolute: the rails are fixed in space), and the spin ω·n over the speed.
+//!
+//! The elastic contact (ECF, Shabana Section 5.3) keeps z and φ as the wheelset's own
+//! coordinates: at every evaluation the contact points of its pose relative to the
+//! rails come from the ECF table (zero yaw, moved along the rails as above) or the
+//! online search ([`crate::contact::search::wheelset_minima`]), every penetrating
+//! point carries Hertz's force K δ^(3/2) with Hunt–Crossley damping (1 + 3/2 α δ̇)
+//! and the creep force of its own ellipse; wheels may separate. The nominal
+//! configuration (z = 0) has the centred wheelset sunk by the Hertz approach of its
+//! static load, so that it is the loaded equilibrium as in CCF.
 
+use crate::contact::hertz::HertzContact;
 use crate::contact::knife_edge::WheelContact;
+use crate::contact::search::{wheelset_minima, Pose, WheelPoints};
 use crate::creep::{CreepForce, Creepage, KalkerCoefficients};
-use crate::dynamics::wheelset::{ContactModel, CreepModel, WheelForces, MIN_ROLLING_SPEED};
+use crate::dynamics::wheelset::{ContactModel, CreepModel, ProfileContact, WheelForces, MIN_ROLLING_SPEED};
 use crate::multibody::body::{Coords, Mat6, Motion, Wrench, PITCH, ROLL, S, Y, YAW, Z};
 use crate::track::irregularity::Irregularities;
 use nalgebra::{Matrix3, SMatrix, SVector, Vector3};
@@ -42,6 +53,11 @@ pub struct WheelRail {
     /// Vertical displacement of the centred wheelset in the contact geometry: the
     /// nominal configuration has the centred wheelset at z = 0.
     z_centred: f64,
+    /// Hertz approach of the centred wheelset under its static load (ECF) [m]: the
+    /// nominal configuration sinks by it.
+    approach: f64,
+    /// The static load per wheel that the approach carries [N].
+    static_load: f64,
 }
 
 /// The constraint geometry of one wheel at zero yaw, relative to the wheelset centre
@@ -110,9 +126,34 @@ struct Point {
     creepage: Creepage,
 }
 
+/// The position along the rail of a contact point under yaw ψ, at `lateral` from the
+/// wheelset centre: below the yawed axle, moved by s·r·ψ·tan δ on a profile (the
+/// first order of the exact locus of [`crate::contact::search`]).
+fn along_rail(lateral: f64, w: &WheelContact, side: f64, yaw: f64) -> f64 {
+    let (spsi, cpsi) = yaw.sin_cos();
+    -lateral * spsi / cpsi + side * w.radius * yaw * w.sin_angle / w.cos_angle
+}
+
+impl Point {
+    /// A contact point at `local` from the wheelset centre with normal n and rolling
+    /// direction t1, all in the rails' frame (the track frame of the wheelset's
+    /// station rolled by the rails' roll); the creepages of the wheelset moving as m.
+    fn new(m: &Motion, rails_roll: f64, local: &Vector3<f64>, n: &Vector3<f64>, t1: &Vector3<f64>, inv_speed: f64) -> Point {
+        let a = m.frame.rotation;
+        let (sr, cr) = rails_roll.sin_cos();
+        let rails = Matrix3::new(1.0, 0.0, 0.0, 0.0, cr, -sr, 0.0, sr, cr);
+        let to_global = a * rails;
+        let (arm, n, t1) = (to_global * local, to_global * n, to_global * t1);
+        let t2 = n.cross(&t1);
+        let slip = m.velocity + m.omega.cross(&arm);
+        let creepage = Creepage { x: slip.dot(&t1) * inv_speed, y: slip.dot(&t2) * inv_speed, spin: m.omega.dot(&n) * inv_speed };
+        Point { to_track: a.transpose(), arm, n, t1, t2, creepage }
+    }
+}
+
 impl WheelRail {
     pub fn new(body: usize, contact: ContactModel, creep: CreepModel, mu: f64, irregularities: Option<Arc<Irregularities>>, rail_distance: f64) -> Result<Self, String> {
-        let mut w = WheelRail { body, contact, creep, mu, irregularities, rail_distance, z_centred: 0.0 };
+        let mut w = WheelRail { body, contact, creep, mu, irregularities, rail_distance, z_centred: 0.0, approach: 0.0, static_load: 0.0 };
         w.z_centred = w.geometry(0.0).ok_or("no wheel/rail contact of the centred wheelset")?.2[0];
         Ok(w)
     }
@@ -137,7 +178,7 @@ impl WheelRail {
     /// it a flange climbs past its tip). A wheel whose normal force is not positive is
     /// lifting: see [`ContactOutputs::lifting`].
     pub fn check(&self, name: &str, out: &ContactOutputs) -> Result<(), String> {
-        if let ContactModel::Table(pc) = &self.contact {
+        if let ContactModel::Table(pc) | ContactModel::Elastic(pc) = &self.contact {
             let (lo, hi) = pc.table.domain();
             let y = out.y_rail;
             if y < lo || y > hi {
@@ -192,7 +233,7 @@ impl WheelRail {
                 let roll2 = k * k * g.sin_roll / g.cos_roll.powi(3);
                 Some((wheel(g.left, 1.0), wheel(g.right, -1.0), [0.0, g.sin_roll.asin(), 0.0, g.roll_per_y, 0.0, roll2]))
             }
-            ContactModel::Table(pc) => {
+            ContactModel::Table(pc) | ContactModel::Elastic(pc) => {
                 // Beyond the table the contact of its last row holds: the equations stay
                 // finite, and the vehicle's check ends the step with a message.
                 let (lo, hi) = pc.table.domain();
@@ -214,7 +255,6 @@ impl WheelRail {
                 let d = [sample.z_per_y, sample.roll_per_y, sample.z_per_y2, sample.roll_per_y2].map(|x| x * inside);
                 Some((left, right, [row.pose.z, row.pose.roll, d[0], d[1], d[2], d[3]]))
             }
-            ContactModel::Elastic(_) => None,
         }
     }
 
@@ -256,9 +296,6 @@ impl WheelRail {
     /// as `m` at yaw ψ.
     fn point(&self, g: &Wheel, side: f64, m: &Motion, c: &Constraint, yaw: f64, inv_speed: f64) -> Point {
         let w = &g.contact;
-        let a = m.frame.rotation;
-        let (sr, cr) = c.rails_roll.sin_cos();
-        let rails = Matrix3::new(1.0, 0.0, 0.0, 0.0, cr, -sr, 0.0, sr, cr);
         let (spsi, cpsi) = yaw.sin_cos();
         let profile = g.unit.is_some();
         let (n, t1) = if profile {
@@ -266,14 +303,9 @@ impl WheelRail {
         } else {
             (Vector3::new(side * spsi * w.sin_angle, -side * cpsi * w.sin_angle, w.cos_angle), Vector3::new(cpsi, spsi, 0.0))
         };
-        let shift = if profile { side * w.radius * yaw * w.sin_angle / w.cos_angle } else { 0.0 };
-        let local = Vector3::new(-g.lateral * spsi / cpsi + shift, g.lateral, g.height);
-        let to_global = a * rails;
-        let (arm, n, t1) = (to_global * local, to_global * n, to_global * t1);
-        let t2 = n.cross(&t1);
-        let slip = m.velocity + m.omega.cross(&arm);
-        let creepage = Creepage { x: slip.dot(&t1) * inv_speed, y: slip.dot(&t2) * inv_speed, spin: m.omega.dot(&n) * inv_speed };
-        Point { to_track: a.transpose(), arm, n, t1, t2, creepage }
+        let x = if profile { along_rail(g.lateral, w, side, yaw) } else { -g.lateral * spsi / cpsi };
+        let local = Vector3::new(x, g.lateral, g.height);
+        Point::new(m, c.rails_roll, &local, &n, &t1, inv_speed)
     }
 
     /// Both contact points of the wheelset moving as `m` at yaw ψ, with what the creep
@@ -426,6 +458,191 @@ impl WheelRail {
         qdd[PITCH] = sol[2];
         qdd[YAW] = sol[3];
         Some((qdd, out))
+    }
+}
+
+impl WheelRail {
+    /// Whether the contact is elastic (ECF): z and φ are the wheelset's coordinates.
+    pub fn is_elastic(&self) -> bool {
+        matches!(self.contact, ContactModel::Elastic(_))
+    }
+
+    /// The Hertz approach of the nominal configuration [m] (zero in CCF).
+    pub fn approach(&self) -> f64 {
+        self.approach
+    }
+
+    /// The pose of the wheelset relative to its rails for the contact search.
+    fn pose(&self, q: &Coords, rails: &[f64; 3]) -> Pose {
+        Pose { y: q[Y] - rails[0], z: q[Z] + self.z_centred - rails[1], roll: q[ROLL] - rails[2], yaw: q[YAW] }
+    }
+
+    /// The contact points of both wheels at `pose`: the ECF table's at zero yaw moved
+    /// along the rails under the yaw, the online search where the pose leaves the
+    /// table (or always, without one).
+    fn elastic_points(pc: &ProfileContact, pose: &Pose) -> (WheelPoints, WheelPoints) {
+        match pc.elastic.as_ref().and_then(|t| t.points(&Pose { yaw: 0.0, ..*pose })) {
+            Some((mut l, mut r)) => {
+                for (pts, side) in [(&mut l, 1.0), (&mut r, -1.0)] {
+                    pts.map(|p| {
+                        let w = WheelContact { radius: p.radius, sin_angle: p.sin_angle, cos_angle: p.cos_angle };
+                        p.position.x = along_rail(p.position.y - pose.y, &w, side, pose.yaw);
+                    });
+                }
+                (l, r)
+            }
+            None => wheelset_minima(&pc.pair, pose, &pc.options),
+        }
+    }
+
+    /// Sinks the nominal configuration of an elastic contact by the Hertz approach
+    /// under `load` per wheel (the centred wheelset at rest, bisection on the height),
+    /// so that the nominal configuration is the loaded equilibrium.
+    pub fn set_static_load(&mut self, load: f64) -> Result<(), String> {
+        let ContactModel::Elastic(pc) = &self.contact else { return Ok(()) };
+        let touching = self.z_centred + self.approach;
+        let vertical = |sink: f64| -> f64 {
+            let [l, r] = Self::static_vertical(pc, &Pose { y: 0.0, z: touching - sink, roll: 0.0, yaw: 0.0 });
+            l + r
+        };
+        let (mut lo, mut hi) = (0.0, 1e-4);
+        while vertical(hi) < 2.0 * load {
+            hi *= 2.0;
+            if hi > 0.01 {
+                return Err(format!("the elastic contact does not carry the static wheel load of {load:.0} N within 10 mm of approach"));
+            }
+        }
+        for _ in 0..60 {
+            let mid = 0.5 * (lo + hi);
+            if vertical(mid) < 2.0 * load {
+                lo = mid;
+            } else {
+                hi = mid;
+            }
+        }
+        self.approach = 0.5 * (lo + hi);
+        self.z_centred = touching - self.approach;
+        self.static_load = load;
+        Ok(())
+    }
+
+    /// The vertical Hertz forces of the left and right wheel at `pose` (no damping, no
+    /// creep): what carries the static load.
+    fn static_vertical(pc: &ProfileContact, pose: &Pose) -> [f64; 2] {
+        let (l, r) = Self::elastic_points(pc, pose);
+        [l, r].map(|pts| {
+            pts.as_slice()
+                .iter()
+                .filter(|c| c.gap < 0.0)
+                .map(|cp| {
+                    let (a, b) = cp.curvature.relative();
+                    HertzContact::new(a, b, pc.material, pc.material).force(cp.penetration()) * cp.cos_angle
+                })
+                .sum()
+        })
+    }
+
+    /// The vertical displacement and roll (the wheelset's coordinates) at which an
+    /// elastic wheelset at lateral displacement y and yaw ψ, rails offset by `rails`,
+    /// carries its static load on each wheel: Newton's method on the two vertical
+    /// forces from the contact geometry sunk by the static approach. None in CCF or
+    /// when it does not converge.
+    pub fn seat(&self, y: f64, yaw: f64, rails: &[f64; 3]) -> Option<(f64, f64)> {
+        let ContactModel::Elastic(pc) = &self.contact else { return None };
+        let (_, _, g) = self.geometry(y - rails[0])?;
+        let mut q = Coords::zeros();
+        (q[Y], q[Z], q[ROLL], q[YAW]) = (y, g[0] - self.z_centred - self.approach + rails[1], g[1] + rails[2], yaw);
+        let target = self.static_load;
+        let residual = |q: &Coords| Self::static_vertical(pc, &self.pose(q, rails)).map(|f| f - target);
+        for _ in 0..30 {
+            let r = residual(&q);
+            if r[0].abs().max(r[1].abs()) < 1e-6 * target {
+                return Some((q[Z], q[ROLL]));
+            }
+            let mut jac = nalgebra::Matrix2::zeros();
+            for (j, (i, h)) in [(Z, 1e-7), (ROLL, 1e-7)].into_iter().enumerate() {
+                let mut qp = q;
+                qp[i] += h;
+                let rp = residual(&qp);
+                jac[(0, j)] = (rp[0] - r[0]) / h;
+                jac[(1, j)] = (rp[1] - r[1]) / h;
+            }
+            let step = jac.try_inverse()? * nalgebra::Vector2::new(r[0], r[1]);
+            q[Z] -= step[0].clamp(-1e-4, 1e-4);
+            q[ROLL] -= step[1].clamp(-1e-3, 1e-3);
+        }
+        None
+    }
+
+    /// The elastic contact (ECF) of the wheelset moving as `m` with coordinates q and
+    /// rates q̇, the rails offset by `offset` besides the irregularities: the wrench of
+    /// the rails on the wheelset about its centre (global) and the outputs. Per
+    /// penetrating point the normal force is Hertz's K δ^(3/2) (1 + 3/2 α δ̇), Hunt &
+    /// Crossley 1975, never pulling, and the creep force is the law's on its own
+    /// ellipse; a wheel reports the sum of its points, the geometry of the one that
+    /// carries most and the normal force of the other (the flange's).
+    pub fn elastic(&self, m: &Motion, q: &Coords, qd: &Coords, offset: &[f64; 3]) -> Option<(Wrench, ContactOutputs)> {
+        let ContactModel::Elastic(pc) = &self.contact else { return None };
+        let [d, rate, _] = self.rails(q[S], offset);
+        let pose = self.pose(q, &d);
+        let sd = qd[S];
+        // The pose's rates relative to the moving rails.
+        let (vy, vz, vroll) = (qd[Y] - rate[0] * sd, qd[Z] - rate[1] * sd, qd[ROLL] - rate[2] * sd);
+        let (lp, rp) = Self::elastic_points(pc, &pose);
+        let height = pc.pair.reference_height() + pose.z;
+        let speed = m.velocity.dot(&m.frame.rotation.column(0)).abs().max(MIN_ROLLING_SPEED);
+        let inv_speed = 1.0 / speed;
+        let mut wrench = Wrench::default();
+        let mut wheel = |pts: &WheelPoints, side: f64| -> WheelForces {
+            let mut out = WheelForces::default();
+            let mut main = 0.0;
+            let (mut total, mut fx, mut fy) = (Vector3::zeros(), 0.0, 0.0);
+            for cp in pts.as_slice().iter().filter(|c| c.gap < 0.0) {
+                let delta = cp.penetration();
+                // The rate of penetration from the envelope derivatives of the gap.
+                let delta_rate = -(vz + cp.dgap_droll * vroll + cp.dgap_dy * vy) * cp.cos_angle;
+                let (a_c, b_c) = cp.curvature.relative();
+                let hertz = HertzContact::new(a_c, b_c, pc.material, pc.material);
+                let normal = (hertz.force(delta) * (1.0 + 1.5 * pc.damping * delta_rate)).max(0.0);
+                let e = hertz.ellipse(normal.max(1.0));
+                let local = cp.position - Vector3::new(0.0, pose.y, height);
+                let point = Point::new(m, d[2], &local, &cp.normal(side), &Vector3::x(), inv_speed);
+                let kalker = KalkerCoefficients::new(e.a, e.b, self.creep.poisson);
+                let f = self.creep.force((e.a, e.b), &kalker, normal, self.mu, &point.creepage, speed);
+                let force = point.n * normal + point.t1 * f.fx + point.t2 * f.fy;
+                total += force;
+                (fx, fy) = (fx + f.fx, fy + f.fy);
+                wrench.force += force;
+                wrench.moment += point.arm.cross(&force) + point.n * f.mz;
+                if normal > main {
+                    out.flange_normal = main;
+                    main = normal;
+                    out.geometry = WheelContact { radius: cp.radius, sin_angle: cp.sin_angle, cos_angle: cp.cos_angle };
+                    out.penetration = delta;
+                    (out.a, out.b) = (e.a, e.b);
+                    out.creepage = point.creepage;
+                    out.wheel_y = cp.wheel_y;
+                } else {
+                    out.flange_normal = normal;
+                }
+                out.normal += normal;
+                out.points += 1;
+            }
+            if out.points == 0 {
+                // Lifted: the geometry of the nearest point.
+                if let Some(cp) = pts.lowest() {
+                    out.geometry = WheelContact { radius: cp.radius, sin_angle: cp.sin_angle, cos_angle: cp.cos_angle };
+                    out.wheel_y = cp.wheel_y;
+                }
+            }
+            out.creep = CreepForce { fx, fy, mz: 0.0 };
+            let track = m.frame.rotation.transpose() * total;
+            (out.lateral, out.vertical) = (track.y, track.z);
+            out
+        };
+        let left = wheel(&lp, 1.0);
+        let right = wheel(&rp, -1.0);
+        Some((wrench, ContactOutputs { left, right, y_rail: pose.y }))
     }
 }
 
