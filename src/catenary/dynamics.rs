@@ -2,7 +2,8 @@
 //!
 //! # Integrator
 //! The generalised-α method in the form of Arnold & Brüls 2007
-//! ([`super::generalized_alpha`]): equilibrium at the end of the step,
+//! ([`crate::solver::GeneralizedAlpha`], its state a [`crate::solver::Motion`]):
+//! equilibrium at the end of the step,
 //! `M a_{n+1} + C v_{n+1} + f_int(q_{n+1}) = f_ext(t_{n+1})`, the contact force at
 //! `t_{n+1}`, the pantograph stepped by the same method. `ρ∞ = 1` is the
 //! trapezoidal rule. The constraint contact (a moving index-3 constraint) needs
@@ -39,13 +40,14 @@
 use super::ancf;
 use super::design::CatenaryDesign;
 use super::mesh::{dof, Layout, Mesh, D, Z};
-use super::generalized_alpha::GeneralizedAlpha;
 use super::pantograph::Formulation;
 use super::band::{BandCholesky, Local};
 use super::sparse::{Assembly, Matrix, Pair};
-use std::sync::Arc;
 use super::statics::{self, StaticState};
+use crate::solver::{GeneralizedAlpha, Motion};
+use railfmu_fmi::state::{StateReader, StateWriter};
 use std::fmt;
+use std::sync::Arc;
 
 /// Settings of the integrator.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -181,7 +183,6 @@ pub struct Catenary {
     layout: Option<Layout>,
     statics: StaticState,
     options: Options,
-    alpha: GeneralizedAlpha,
     mass: Matrix,
     /// Tangent of the wires and supports at the static state (no droppers).
     k_structure: Matrix,
@@ -201,11 +202,8 @@ pub struct Catenary {
     columns: Vec<(usize, Local)>,
     // State.
     t: f64,
-    q: Vec<f64>,
-    v: Vec<f64>,
-    a: Vec<f64>,
-    /// Pseudo-acceleration of the generalised-α method (Arnold & Brüls 2007).
-    ah: Vec<f64>,
+    /// Coordinates, velocities and the integrator's memory.
+    motion: Motion,
     /// Contact at the end of the last step: position and force.
     last_contact: Option<(f64, f64)>,
     // Scratch.
@@ -264,7 +262,6 @@ impl Catenary {
         let (mass, k_structure) = (ma.build(), ks.build());
         let mk = Pair::new(&mass, &k_structure);
         let mut cat = Catenary {
-            alpha: GeneralizedAlpha::new(options.rho_inf),
             mass,
             k_structure,
             dropper_elongation,
@@ -277,10 +274,7 @@ impl Catenary {
             dropper_z: Vec::new(),
             columns: Vec::new(),
             t: 0.0,
-            q: qs.clone(),
-            v: vec![0.0; n],
-            a: vec![0.0; n],
-            ah: vec![0.0; n],
+            motion: Motion::at_rest(GeneralizedAlpha::new(options.rho_inf), &qs),
             last_contact: None,
             q1: vec![0.0; n],
             work: [vec![0.0; n], vec![0.0; n], vec![0.0; n], vec![0.0; n]],
@@ -300,7 +294,8 @@ impl Catenary {
         let n = self.mesh.ndof();
         let h = self.options.step;
         let (ra, rb) = self.mesh.rayleigh;
-        let (mw, cw) = (self.alpha.mass_weight(h), self.alpha.damping_weight(h));
+        let alpha = self.motion.method();
+        let (mw, cw) = (alpha.mass_weight(h), alpha.damping_weight(h));
         let cm = mw + cw * ra;
         let ck = cw * rb + 1.0;
         let mut a = Assembly::new(n);
@@ -343,7 +338,7 @@ impl Catenary {
 
     /// The integrator's coefficients, for a pantograph stepped alongside.
     pub fn integrator(&self) -> GeneralizedAlpha {
-        self.alpha
+        self.motion.method()
     }
 
     pub fn mesh(&self) -> &Mesh {
@@ -374,11 +369,11 @@ impl Catenary {
 
     /// Nodal coordinates now.
     pub fn coordinates(&self) -> &[f64] {
-        &self.q
+        self.motion.q()
     }
 
     pub fn velocities(&self) -> &[f64] {
-        &self.v
+        self.motion.v()
     }
 
     /// Start and end of the contact wire [m].
@@ -405,30 +400,31 @@ impl Catenary {
 
     /// Contact-wire height at `x` now [m].
     pub fn contact_wire_height(&self, x: f64) -> Result<f64, CatenaryError> {
-        self.wire_height(&self.q, x)
+        self.wire_height(self.motion.q(), x)
     }
 
     /// Contact-wire vertical velocity at `x` now [m/s].
     pub fn contact_wire_velocity(&self, x: f64) -> Result<f64, CatenaryError> {
-        Ok(dot4(&self.contact_vector(x)?, &self.v))
+        Ok(dot4(&self.contact_vector(x)?, self.motion.v()))
     }
 
     /// Uplift of the contact wire at `x` from its static position [m].
     pub fn uplift_at(&self, x: f64) -> Result<f64, CatenaryError> {
         let n = self.contact_vector(x)?;
-        Ok(dot4(&n, &self.q) - dot4(&n, &self.statics.q))
+        Ok(dot4(&n, self.motion.q()) - dot4(&n, &self.statics.q))
     }
 
     /// Uplift of the contact wire at each support (steady arm) from its static position
     /// [m], supports in order (the anchors at both ends included, always 0).
     pub fn support_uplift(&self) -> Vec<f64> {
         let Some(l) = &self.layout else { return Vec::new() };
-        l.support_contact_nodes.iter().map(|&node| self.q[dof(node, Z)] - self.statics.q[dof(node, Z)]).collect()
+        let q = self.motion.q();
+        l.support_contact_nodes.iter().map(|&node| q[dof(node, Z)] - self.statics.q[dof(node, Z)]).collect()
     }
 
     /// Current dropper tensions [N] (0: slack).
     pub fn dropper_forces(&self) -> Vec<f64> {
-        (0..self.mesh.droppers.len()).map(|i| self.mesh.dropper_tension(i, &self.q)).collect()
+        (0..self.mesh.droppers.len()).map(|i| self.mesh.dropper_tension(i, self.motion.q())).collect()
     }
 
     /// Vertical compliance of the contact wire at `x` over one step, dw/dF [m/N]
@@ -468,31 +464,27 @@ impl Catenary {
     /// coordinates `q1`, with the end-of-step contact force `extra`, into `r`; the slack
     /// droppers into `slack`.
     fn residual(&mut self, r: &mut [f64], extra: Option<(&Sparse4, f64)>) {
-        let update = self.alpha.with_step(self.options.step);
-        let n = self.q.len();
+        let n = self.motion.len();
         let (ra, rb) = self.mesh.rayleigh;
         let [qa, va, aa, dq] = &mut self.work;
         let linear = !self.options.nonlinear;
-        let qs = &self.statics.q;
-        let (q1, q0, v0, a0, ah0, g, fs) =
-            (&self.q1[..n], &self.q[..n], &self.v[..n], &self.a[..n], &self.ah[..n], &self.gravity[..n], &self.f_structure[..n]);
-        let (qa, va, aa, dq, r, qs) = (&mut qa[..n], &mut va[..n], &mut aa[..n], &mut dq[..n], &mut r[..n], &qs[..n]);
-        // qa, va: coordinates and velocities at n+1; aa: acceleration at n+1 plus α·va
-        // (the mass-proportional damping); dq: q − q_s + β v for the linearised wires.
+        // va, aa: velocities and accelerations at n+1.
+        self.motion.end_of_step(self.options.step, &self.q1, va, aa);
+        let (q1, g, fs, qs) = (&self.q1[..n], &self.gravity[..n], &self.f_structure[..n], &self.statics.q[..n]);
+        let (qa, va, aa, dq, r) = (&mut qa[..n], &mut va[..n], &mut aa[..n], &mut dq[..n], &mut r[..n]);
+        // qa: coordinates at n+1; aa becomes the acceleration plus α·va (the
+        // mass-proportional damping); dq: q − q_s + β v for the linearised wires.
         // (Two branch-free loops, so that each vectorises.)
         if linear {
             for i in 0..n {
-                let (_, v1, a1) = update.end_of_step(q1[i], q0[i], v0[i], a0[i], ah0[i]);
-                aa[i] = a1 + ra * v1;
-                dq[i] = q1[i] - qs[i] + rb * v1;
+                aa[i] += ra * va[i];
+                dq[i] = q1[i] - qs[i] + rb * va[i];
                 r[i] = g[i] - fs[i];
             }
         } else {
             for i in 0..n {
-                let (_, v1, a1) = update.end_of_step(q1[i], q0[i], v0[i], a0[i], ah0[i]);
-                aa[i] = a1 + ra * v1;
+                aa[i] += ra * va[i];
                 qa[i] = q1[i];
-                va[i] = v1;
                 r[i] = g[i];
             }
         }
@@ -582,10 +574,7 @@ impl Catenary {
             _ => None,
         };
         // Predictor: constant pseudo-acceleration.
-        let update = self.alpha.with_step(h);
-        for (q1, ((q, v), ah)) in self.q1.iter_mut().zip(self.q.iter().zip(&self.v).zip(&self.ah)) {
-            *q1 = update.predict(*q, *v, *ah);
-        }
+        self.motion.predict(h, &mut self.q1);
         let cols = match (head, &nv) {
             (Some(_), Some(nv)) => self.contact_columns(nv),
             _ => Vec::new(),
@@ -686,10 +675,7 @@ impl Catenary {
         self.r = r;
         result?;
         // Finish: velocities and accelerations at n+1.
-        for ((((q1, q), v), a), ah) in self.q1.iter().zip(&self.q).zip(&mut self.v).zip(&mut self.a).zip(&mut self.ah) {
-            (*ah, *v, *a) = update.end_of_step(*q1, *q, *v, *a, *ah);
-        }
-        std::mem::swap(&mut self.q, &mut self.q1);
+        self.motion.advance(h, &mut self.q1);
         self.t += h;
         let force = match *load {
             ContactLoad::None => 0.0,
@@ -697,7 +683,7 @@ impl Catenary {
             ContactLoad::Head { .. } => lambda,
         };
         self.last_contact = x.map(|x| (x, force));
-        let wire_z = nv.map_or(0.0, |nv| dot4(&nv, &self.q));
+        let wire_z = nv.map_or(0.0, |nv| dot4(&nv, self.motion.q()));
         let in_contact = match *load {
             ContactLoad::Head { .. } => in_contact,
             _ => force != 0.0,
@@ -705,42 +691,36 @@ impl Catenary {
         Ok(StepOutcome { force, wire_z, in_contact, iterations })
     }
 
-    /// The dynamic state as a flat list (FMI get/set state): time, last contact
-    /// (flag, position, force), coordinates, velocities, accelerations,
-    /// pseudo-accelerations.
-    pub fn state(&self) -> Vec<f64> {
-        let mut s = Vec::with_capacity(4 + 4 * self.q.len());
-        let (flag, x, f) = self.last_contact.map_or((0.0, 0.0, 0.0), |(x, f)| (1.0, x, f));
-        s.extend([self.t, flag, x, f]);
-        s.extend(&self.q);
-        s.extend(&self.v);
-        s.extend(&self.a);
-        s.extend(&self.ah);
-        s
+    /// Writes the dynamic state (FMI get/set state): time, last contact (position
+    /// and force), and the integrator's state. The step size is an option, set again
+    /// by whoever steps (the FMU before every step).
+    pub fn write(&self, w: &mut StateWriter) {
+        w.f64(self.t);
+        w.bool(self.last_contact.is_some());
+        let (x, f) = self.last_contact.unwrap_or((0.0, 0.0));
+        w.f64s(&[x, f]);
+        self.motion.write(w);
     }
 
-    /// Restores what [`Catenary::state`] gave.
-    pub fn set_state(&mut self, s: &[f64]) -> Result<(), CatenaryError> {
-        let n = self.q.len();
-        if s.len() != 4 + 4 * n {
-            return Err(CatenaryError::State(format!("catenary state has {} values, expected {}", s.len(), 4 + 4 * n)));
-        }
-        self.t = s[0];
-        self.last_contact = (s[1] != 0.0).then_some((s[2], s[3]));
-        self.q.copy_from_slice(&s[4..4 + n]);
-        self.v.copy_from_slice(&s[4 + n..4 + 2 * n]);
-        self.a.copy_from_slice(&s[4 + 2 * n..4 + 3 * n]);
-        self.ah.copy_from_slice(&s[4 + 3 * n..4 + 4 * n]);
+    /// Restores what [`Catenary::write`] wrote; on an error nothing changes.
+    pub fn read(&mut self, r: &mut StateReader) -> Result<(), CatenaryError> {
+        let state = |e: String| CatenaryError::State(format!("catenary state: {e}"));
+        let t = r.f64().map_err(state)?;
+        let in_contact = r.bool().map_err(state)?;
+        let mut contact = [0.0; 2];
+        r.f64s_into(&mut contact).map_err(state)?;
+        let mut motion = self.motion.clone();
+        motion.read(r).map_err(state)?;
+        self.t = t;
+        self.last_contact = in_contact.then_some((contact[0], contact[1]));
+        self.motion = motion;
         Ok(())
     }
 
     /// Back to the static state at t = 0.
     pub fn reset(&mut self) {
         self.t = 0.0;
-        self.q.copy_from_slice(&self.statics.q);
-        self.v.iter_mut().for_each(|v| *v = 0.0);
-        self.a.iter_mut().for_each(|v| *v = 0.0);
-        self.ah.iter_mut().for_each(|v| *v = 0.0);
+        self.motion.rest_at(&self.statics.q);
         self.last_contact = None;
     }
 
@@ -748,8 +728,7 @@ impl Catenary {
     /// that the equations of motion give for them without contact,
     /// `M a = f_ext − C v − f_int`.
     pub fn set_motion(&mut self, q: &[f64], v: &[f64]) -> Result<(), CatenaryError> {
-        self.q.copy_from_slice(q);
-        self.v.copy_from_slice(v);
+        self.motion.set_position(q, v);
         self.last_contact = None;
         let n = q.len();
         let (ra, rb) = self.mesh.rayleigh;
@@ -762,8 +741,7 @@ impl Catenary {
             r[i] = if self.mesh.fixed[i] { 0.0 } else { r[i] - f[i] };
         }
         BandCholesky::new(&self.mass).map_err(CatenaryError::Invalid)?.solve_in_place(&mut r);
-        self.a.copy_from_slice(&r);
-        self.ah.copy_from_slice(&r);
+        self.motion.set_acceleration(&r);
         Ok(())
     }
 }

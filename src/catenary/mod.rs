@@ -11,8 +11,9 @@
 //!   LU), and the form finding: dropper lengths, support preloads and wire pre-stress
 //!   such that the contact wire passes through its design heights (pre-sag) at the
 //!   droppers and both wires carry their design tensions.
-//! * [`dynamics`]: [`dynamics::Catenary`], generalised-α (Chung & Hulbert 1993 in the
-//!   Arnold & Brüls 2007 form) on a band Cholesky (`LDLᵀ`) factorised once; slack droppers
+//! * [`dynamics`]: [`dynamics::Catenary`], generalised-α
+//!   ([`crate::solver::GeneralizedAlpha`]: Chung & Hulbert 1993 in the Arnold & Brüls
+//!   2007 form) on a band Cholesky (`LDLᵀ`) factorised once; slack droppers
 //!   and the moving contact (penalty or Lagrange multiplier, solved together with a
 //!   pantograph's step compliance) by Sherman–Morrison–Woodbury corrections.
 //! * [`sparse`]: the faer matrices (assembly, products, the static solve's LU);
@@ -36,7 +37,6 @@ pub mod sparse;
 pub mod band;
 pub mod mesh;
 pub mod statics;
-pub mod generalized_alpha;
 pub mod dynamics;
 #[cfg(test)]
 mod verification;

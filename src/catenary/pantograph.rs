@@ -14,7 +14,7 @@
 //!
 //! # Integration
 //! The catenary's generalised-α method ([`GeneralizedAlpha`], the trapezoidal rule
-//! at ρ∞ = 1): the pantograph is linear, so its step is `u_{n+1} = u_free + G·f_{n+1}` exactly, where `f` is the contact force on
+//! at ρ∞ = 1, its state a [`Motion`]): the pantograph is linear, so its step is `u_{n+1} = u_free + G·f_{n+1}` exactly, where `f` is the contact force on
 //! the head (downwards) and `G` a column of the inverse effective matrix. With the
 //! catenary's own form `w_{n+1} = w_free + g_c·f_{n+1}` at the contact point, the
 //! contact force of the step is solved for in closed form: that is the implicit,
@@ -27,7 +27,8 @@
 //!   `f`, which may turn negative (no separation).
 
 use super::design::PantographDesign;
-use super::generalized_alpha::GeneralizedAlpha;
+use crate::solver::{GeneralizedAlpha, Motion};
+use railfmu_fmi::state::{StateReader, StateWriter};
 
 /// How the pan-head touches the contact wire.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -87,9 +88,10 @@ pub trait ContactWire: Send {
     /// force with its own compliance at `x` (as [`solve_contact`] does) consistently
     /// with its nonlinear part, applies it and returns it [N, upwards on the wire].
     fn step(&mut self, x: f64, head_free: f64, head_compliance: f64, formulation: Formulation, stiffness: f64) -> Result<f64, String>;
-    /// The line's state, for FMU state serialisation.
-    fn state(&self) -> Vec<f64>;
-    fn set_state(&mut self, state: &[f64]) -> Result<(), String>;
+    /// Writes the line's state, for FMU state serialisation.
+    fn write(&self, w: &mut StateWriter);
+    /// Restores what [`ContactWire::write`] wrote.
+    fn read(&mut self, r: &mut StateReader) -> Result<(), String>;
     fn boxed_clone(&self) -> Box<dyn ContactWire>;
 }
 
@@ -97,17 +99,13 @@ pub trait ContactWire: Send {
 #[derive(Clone, Debug)]
 pub struct Pantograph {
     design: PantographDesign,
-    /// Displacements, velocities, accelerations of the stages [m, m/s, m/s²].
-    pub u: Vec<f64>,
-    pub v: Vec<f64>,
-    pub a: Vec<f64>,
-    /// Pseudo-accelerations of the generalised-α method [m/s²] (= `a` at ρ∞ = 1).
-    pub ah: Vec<f64>,
+    /// Displacements `u`, velocities, accelerations of the stages [m, m/s, m/s²] and
+    /// the integrator's memory.
+    motion: Motion,
     /// Uplift at which `u = 0` is the static equilibrium (the springs' preload) [N].
     preload: f64,
     /// Base position and velocity at the current state [m, m/s].
-    pub base: (f64, f64),
-    integrator: GeneralizedAlpha,
+    base: (f64, f64),
     h: f64,
     /// Inverse of the effective matrix K + γ/(βh) C + (1−αm)/((1−αf)βh²) M (dense, n ≤ 3).
     keff_inv: Vec<Vec<f64>>,
@@ -169,13 +167,9 @@ impl Pantograph {
         let n = design.stages.len();
         let mut p = Pantograph {
             design: design.clone(),
-            u: vec![0.0; n],
-            v: vec![0.0; n],
-            a: vec![0.0; n],
-            ah: vec![0.0; n],
+            motion: Motion::at_rest(integrator, &vec![0.0; n]),
             preload,
             base: (0.0, 0.0),
-            integrator,
             h,
             keff_inv: Vec::new(),
         };
@@ -219,7 +213,8 @@ impl Pantograph {
     /// Changes the time step (refactorises the 2×2 or 3×3 effective matrix).
     pub fn set_step(&mut self, h: f64) {
         self.h = h;
-        let (cw, mw) = (self.integrator.damping_weight(h), self.integrator.mass_weight(h));
+        let method = self.motion.method();
+        let (cw, mw) = (method.damping_weight(h), method.mass_weight(h));
         let (k, c) = self.matrices();
         let n = k.len();
         let mut keff = k.clone();
@@ -254,9 +249,10 @@ impl Pantograph {
         let (k, c) = self.matrices();
         let mut f = self.load(uplift, self.base);
         f[0] -= fc;
+        let (u, v) = (self.motion.q(), self.motion.v());
         (0..f.len())
             .map(|i| {
-                let r: f64 = (0..f.len()).map(|j| k[i][j] * self.u[j] + c[i][j] * self.v[j]).sum();
+                let r: f64 = (0..f.len()).map(|j| k[i][j] * u[j] + c[i][j] * v[j]).sum();
                 (f[i] - r) / self.design.stages[i].mass
             })
             .collect()
@@ -265,29 +261,24 @@ impl Pantograph {
     /// Sets the accelerations consistent with the current state (at the start, or
     /// after a discontinuous input).
     pub fn equilibrate_accelerations(&mut self, uplift: f64, fc: f64) {
-        self.a = self.accelerations(uplift, fc);
-        self.ah = self.a.clone();
+        let a = self.accelerations(uplift, fc);
+        self.motion.set_acceleration(&a);
     }
 
     /// Prepares the step to `t + h` with the uplift and the base motion at `t + h`.
     pub fn predict(&self, uplift: f64, base_next: (f64, f64)) -> Prediction {
         let h = self.h;
         let (_, c) = self.matrices();
-        let n = self.u.len();
+        let n = self.motion.len();
         let mut rhs = self.load(uplift, base_next);
         // The end-of-step velocity and acceleration are affine in u_{n+1}: their values
         // at u_{n+1} = 0 go to the right-hand side (the effective load), their slopes
         // are in the effective matrix.
-        let update = self.integrator.with_step(h);
-        let at_zero: Vec<(f64, f64)> = (0..n)
-            .map(|i| {
-                let (_, v1, a1) = update.end_of_step(0.0, self.u[i], self.v[i], self.a[i], self.ah[i]);
-                (v1, a1)
-            })
-            .collect();
+        let (mut v0, mut a0) = (vec![0.0; n], vec![0.0; n]);
+        self.motion.end_of_step(h, &vec![0.0; n], &mut v0, &mut a0);
         for i in 0..n {
-            rhs[i] -= self.design.stages[i].mass * at_zero[i].1;
-            rhs[i] -= (0..n).map(|j| c[i][j] * at_zero[j].0).sum::<f64>();
+            rhs[i] -= self.design.stages[i].mass * a0[i];
+            rhs[i] -= (0..n).map(|j| c[i][j] * v0[j]).sum::<f64>();
         }
         let u_free = (0..n).map(|i| (0..n).map(|j| self.keff_inv[i][j] * rhs[j]).sum()).collect();
         let g = (0..n).map(|i| -self.keff_inv[i][0]).collect();
@@ -296,15 +287,8 @@ impl Pantograph {
 
     /// Completes the step with contact force `fc` (downwards on the head) [N].
     pub fn advance(&mut self, p: &Prediction, fc: f64) {
-        let update = self.integrator.with_step(self.h);
-        for i in 0..self.u.len() {
-            let u1 = p.u_free[i] + p.g[i] * fc;
-            let (ah1, v1, a1) = update.end_of_step(u1, self.u[i], self.v[i], self.a[i], self.ah[i]);
-            self.u[i] = u1;
-            self.v[i] = v1;
-            self.a[i] = a1;
-            self.ah[i] = ah1;
-        }
+        let mut u1: Vec<f64> = p.u_free.iter().zip(&p.g).map(|(u, g)| u + g * fc).collect();
+        self.motion.advance(self.h, &mut u1);
         self.base = p.base_next;
     }
 
@@ -327,11 +311,11 @@ impl Pantograph {
         let kl = s[n - 1].stiffness;
         let series: f64 = s[..n - 1].iter().map(|st| 1.0 / st.stiffness).sum();
         let f = (uplift + kl * self.preload * series - kl * (head - base)) / (1.0 + kl * series);
-        self.u[0] = head;
+        let mut u = vec![head; n];
         for (i, st) in s[..n - 1].iter().enumerate() {
-            self.u[i + 1] = self.u[i] - (self.preload - f) / st.stiffness;
+            u[i + 1] = u[i] - (self.preload - f) / st.stiffness;
         }
-        self.v.iter_mut().for_each(|v| *v = 0.0);
+        self.motion.rest_at(&u);
         self.base = (base, 0.0);
         self.equilibrate_accelerations(uplift, f);
         f
@@ -339,45 +323,55 @@ impl Pantograph {
 
     /// Head displacement from its static position [m].
     pub fn head(&self) -> f64 {
-        self.u[0]
+        self.motion.q()[0]
     }
 
     /// Head velocity [m/s].
     pub fn head_velocity(&self) -> f64 {
-        self.v[0]
+        self.motion.v()[0]
+    }
+
+    /// Stage displacements from the static configuration [m], the head first.
+    pub fn displacements(&self) -> &[f64] {
+        self.motion.q()
+    }
+
+    /// Puts the stages at rest at the displacements `u` [m], the base where it is;
+    /// [`Self::equilibrate_accelerations`] then gives the accelerations.
+    pub fn displace(&mut self, u: &[f64]) {
+        self.motion.rest_at(u);
+    }
+
+    /// Base position and velocity at the current state [m, m/s].
+    pub fn base(&self) -> (f64, f64) {
+        self.base
     }
 
     /// Force that the pantograph exerts on the roof, positive downwards [N]: the
     /// reaction of the uplift mechanism minus the pull of the lowest spring and damper.
     pub fn base_force(&self, uplift: f64) -> f64 {
         let s = self.design.stages.last().unwrap();
-        let n = self.u.len();
-        uplift - s.stiffness * (self.u[n - 1] - self.base.0) - s.damping * (self.v[n - 1] - self.base.1)
+        let n = self.motion.len();
+        let (u, v) = (self.motion.q(), self.motion.v());
+        uplift - s.stiffness * (u[n - 1] - self.base.0) - s.damping * (v[n - 1] - self.base.1)
     }
 
-    /// The state as a flat list, for FMU state serialisation.
-    pub fn state(&self) -> Vec<f64> {
-        let mut s = Vec::with_capacity(4 * self.u.len() + 3);
-        s.extend(&self.u);
-        s.extend(&self.v);
-        s.extend(&self.a);
-        s.extend(&self.ah);
-        s.extend([self.base.0, self.base.1, self.preload]);
-        s
+    /// Writes the state, for FMU state serialisation: the integrator's, the base
+    /// and the preload.
+    pub fn write(&self, w: &mut StateWriter) {
+        self.motion.write(w);
+        w.f64s(&[self.base.0, self.base.1, self.preload]);
     }
 
-    /// Restores what [`Pantograph::state`] gave.
-    pub fn set_state(&mut self, s: &[f64]) -> Result<(), String> {
-        let n = self.u.len();
-        if s.len() != 4 * n + 3 {
-            return Err(format!("pantograph state has {} values, expected {}", s.len(), 4 * n + 3));
-        }
-        self.u.copy_from_slice(&s[..n]);
-        self.v.copy_from_slice(&s[n..2 * n]);
-        self.a.copy_from_slice(&s[2 * n..3 * n]);
-        self.ah.copy_from_slice(&s[3 * n..4 * n]);
-        self.base = (s[4 * n], s[4 * n + 1]);
-        self.preload = s[4 * n + 2];
+    /// Restores what [`Pantograph::write`] wrote; on an error nothing changes.
+    pub fn read(&mut self, r: &mut StateReader) -> Result<(), String> {
+        let mut motion = self.motion.clone();
+        motion.read(r).map_err(|e| format!("pantograph state: {e}"))?;
+        let mut rest = [0.0; 3];
+        r.f64s_into(&mut rest).map_err(|e| format!("pantograph state: {e}"))?;
+        self.motion = motion;
+        self.base = (rest[0], rest[1]);
+        self.preload = rest[2];
         Ok(())
     }
 }
@@ -413,7 +407,7 @@ mod tests {
         for d in [en50318_2002_pantograph(), en50318_2018_simple_pantograph()] {
             let (p, fc) = run_on_rigid_wire(&d, Formulation::Elastic, d.static_uplift, 1.0, 1e-3);
             assert!((fc - d.static_uplift).abs() < 1e-9, "fc = {fc}");
-            assert!(p.u.iter().all(|u| u.abs() < 1e-12));
+            assert!(p.displacements().iter().all(|u| u.abs() < 1e-12));
             assert!((p.base_force(d.static_uplift) - d.static_uplift).abs() < 1e-9);
         }
     }
@@ -450,13 +444,13 @@ mod tests {
         // last 0.2 s.
         let oscillate = |integrator: GeneralizedAlpha| {
             let mut p = Pantograph::new(&d, 0.0, integrator, h);
-            p.u = vec![1e-3, 1e-3 * (k1 - w2 * m1) / k1];
+            p.displace(&[1e-3, 1e-3 * (k1 - w2 * m1) / k1]);
             p.equilibrate_accelerations(0.0, 0.0);
-            let (mut crossings, mut prev, mut peak_last) = (Vec::new(), p.u[0], 0.0f64);
+            let (mut crossings, mut prev, mut peak_last) = (Vec::new(), p.head(), 0.0f64);
             for n in 0..20_000 {
                 let pr = p.predict(0.0, (0.0, 0.0));
                 p.advance(&pr, 0.0);
-                let x = p.u[0];
+                let x = p.head();
                 if prev < 0.0 && x >= 0.0 {
                     crossings.push((n + 1) as f64 * h);
                 }
@@ -528,7 +522,7 @@ mod tests {
             let shift = 5.0 * kn * s / (1.0 + kn * s);
             let expected = d.static_uplift + 5.0 - shift - p.static_stiffness() * (-0.03 - 0.01);
             assert!((f - expected).abs() < 1e-9, "{f} vs {expected}");
-            assert!(p.a.iter().all(|a| a.abs() < 1e-9), "{:?}", p.a);
+            assert!(p.motion.a().iter().all(|a| a.abs() < 1e-9), "{:?}", p.motion.a());
             assert!((p.base_force(d.static_uplift + 5.0) - f).abs() < 1e-9);
         }
     }

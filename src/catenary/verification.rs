@@ -182,20 +182,23 @@ fn state_restores_exactly() {
         let t = cat.time();
         cat.step(&load(t)).unwrap();
     }
-    let saved = cat.state();
+    let mut w = railfmu_fmi::state::StateWriter::new();
+    cat.write(&mut w);
+    let saved = w.into_inner();
+    let restore = |cat: &mut Catenary, bytes: &[u8]| cat.read(&mut railfmu_fmi::state::StateReader::new(bytes));
     let mut first = Vec::new();
     for _ in 0..50 {
         let t = cat.time();
         cat.step(&load(t)).unwrap();
         first.push(cat.contact_wire_height(10.0).unwrap());
     }
-    cat.set_state(&saved).unwrap();
+    restore(&mut cat, &saved).unwrap();
     for z in first {
         let t = cat.time();
         cat.step(&load(t)).unwrap();
         assert_eq!(cat.contact_wire_height(10.0).unwrap(), z);
     }
-    assert!(cat.set_state(&saved[1..]).is_err());
+    assert!(restore(&mut cat, &saved[..saved.len() - 1]).is_err());
     assert!(matches!(cat.step(&ContactLoad::Force { x: 25.0, force: 1.0 }), Err(super::dynamics::CatenaryError::OffCatenary { .. })));
 }
 

@@ -3,9 +3,9 @@
 
 use crate::catenary::design::{CatenaryDesign, PantographDesign, Preset, Stage};
 use crate::catenary::dynamics::{Catenary, ContactLoad, Options};
-use crate::catenary::generalized_alpha::GeneralizedAlpha;
 use crate::catenary::pantograph::{ContactWire, Formulation, Pantograph};
 use crate::catenary::statistics::ContactStatistics;
+use crate::solver::GeneralizedAlpha;
 use railfmu_fmi::{
     Context, DefaultExperiment, Model, ModelInfo, Quantity as Q, StateReader, StateWriter, StepOutcome, Values,
     Variability, Variable,
@@ -349,11 +349,11 @@ impl ContactWire for AncfLine {
         let load = ContactLoad::Head { x, head_free, head_compliance, formulation, stiffness };
         self.cat.step(&load).map(|o| o.force).map_err(|e| e.to_string())
     }
-    fn state(&self) -> Vec<f64> {
-        self.cat.state()
+    fn write(&self, w: &mut StateWriter) {
+        self.cat.write(w)
     }
-    fn set_state(&mut self, state: &[f64]) -> Result<(), String> {
-        self.cat.set_state(state).map_err(|e| e.to_string())
+    fn read(&mut self, r: &mut StateReader) -> Result<(), String> {
+        self.cat.read(r).map_err(|e| e.to_string())
     }
     fn boxed_clone(&self) -> Box<dyn ContactWire> {
         // Shares the factorisation; the state and the workspace are copied.
@@ -517,7 +517,7 @@ impl Model for PantographCatenary {
             };
         }
         // The base moves linearly over the communication step to its new input value.
-        let (z0, _) = run.pantograph.base;
+        let (z0, _) = run.pantograph.base();
         let z1 = values.real(V::BaseZ);
         let vb = (z1 - z0) / h;
         for i in 0..n as usize {
@@ -557,10 +557,9 @@ impl Model for PantographCatenary {
         w.bool(self.run.is_some());
         if let Some(run) = &self.run {
             w.f64s(&[run.x, run.force]);
-            for part in [run.pantograph.state(), run.stats.state(), run.line.state()] {
-                w.u64(part.len() as u64);
-                w.f64s(&part);
-            }
+            run.pantograph.write(w);
+            w.f64s(&run.stats.state());
+            run.line.write(w);
         }
     }
 
@@ -575,16 +574,11 @@ impl Model for PantographCatenary {
         r.f64s_into(&mut head)?;
         run.x = head[0];
         run.force = head[1];
-        let mut parts = Vec::new();
-        for _ in 0..3 {
-            let n = r.u64()? as usize;
-            let mut v = vec![0.0; n];
-            r.f64s_into(&mut v)?;
-            parts.push(v);
-        }
-        run.pantograph.set_state(&parts[0])?;
-        run.stats.set_state(&parts[1])?;
-        run.line.set_state(&parts[2])?;
+        run.pantograph.read(r)?;
+        let mut stats = run.stats.state();
+        r.f64s_into(&mut stats)?;
+        run.stats.set_state(&stats)?;
+        run.line.read(r)?;
         self.run = Some(run);
         Ok(())
     }

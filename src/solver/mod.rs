@@ -1,7 +1,12 @@
-//! Time integration of the models' equations of motion.
+//! Time integration of the models' equations of motion: TR-BDF2 for first-order
+//! systems (the wheelset and the vehicle) and generalised-α for second-order
+//! structural systems (the catenary and the pantograph), each keeping its own memory
+//! behind private fields and serialising it for the FMU state.
 
+mod generalized_alpha;
 mod tr_bdf2;
 
+pub use generalized_alpha::{GeneralizedAlpha, Motion, Update};
 pub use tr_bdf2::{Settings, StepFailure, TrBdf2};
 
 use nalgebra::allocator::Allocator;

@@ -1,5 +1,6 @@
-//! The generalised-α time integrator shared by the catenary and the pantograph, so
-//! that both halves of the coupled step advance with the same method.
+//! The generalised-α time integrator of second-order systems `M a + C v + f(q) = f_ext`,
+//! shared by the catenary and the pantograph so that both halves of their coupled
+//! step advance with the same method.
 //!
 //! Chung & Hulbert 1993 ("A time integration algorithm for structural dynamics with
 //! improved numerical dissipation: the generalized-α method", J. Appl. Mech. 60(2),
@@ -18,18 +19,26 @@
 //! Forces (a contact force, a Lagrange multiplier) then act at `t_{n+1}` with weight
 //! one, which removes the alternating mode that the force-averaging form of Chung &
 //! Hulbert adds to a constraint's multiplier; a moving constraint still needs
-//! `ρ∞ < 1` (see `dynamics`). `ρ∞ = 1` is the trapezoidal
+//! `ρ∞ < 1` (see `catenary::dynamics`). `ρ∞ = 1` is the trapezoidal
 //! rule (Newmark β = ¼, γ = ½, `â = a`), without numerical dissipation; `ρ∞ < 1`
 //! damps the highest frequencies and stays second-order accurate.
+//!
+//! [`Motion`] holds the integrator's state `(q, v, a, â)` and serialises it; the
+//! system (which alone knows `M`, `C` and `f`) solves for `q_{n+1}` with the affine
+//! end-of-step velocity and acceleration ([`Motion::end_of_step`]) and hands it back
+//! ([`Motion::advance`]). The step size may change from one step to the next: the
+//! update holds for any `h`, its memory `(a, â)` is that of the end of the last step.
+
+use railfmu_fmi::state::{StateReader, StateWriter};
 
 /// The coefficients of the method for one ρ∞.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct GeneralizedAlpha {
-    pub rho_inf: f64,
-    pub am: f64,
-    pub af: f64,
-    pub beta: f64,
-    pub gamma: f64,
+    rho_inf: f64,
+    am: f64,
+    af: f64,
+    beta: f64,
+    gamma: f64,
 }
 
 impl GeneralizedAlpha {
@@ -41,6 +50,11 @@ impl GeneralizedAlpha {
         let gamma = 0.5 - am + af;
         let beta = 0.25 * (1.0 - am + af) * (1.0 - am + af);
         GeneralizedAlpha { rho_inf, am, af, beta, gamma }
+    }
+
+    /// The spectral radius at infinite frequency it was made for.
+    pub fn rho_inf(&self) -> f64 {
+        self.rho_inf
     }
 
     /// The trapezoidal rule (ρ∞ = 1).
@@ -121,6 +135,122 @@ impl Update {
     }
 }
 
+/// The state of a second-order system under the method: coordinates `q`, velocities
+/// `v`, accelerations `a` and pseudo-accelerations `â` (Arnold & Brüls 2007), all at
+/// the end of the last step. `(a, â)` are the method's memory; at ρ∞ = 1 they stay
+/// equal.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Motion {
+    method: GeneralizedAlpha,
+    q: Vec<f64>,
+    v: Vec<f64>,
+    a: Vec<f64>,
+    ah: Vec<f64>,
+}
+
+impl Motion {
+    /// At rest at `q` (v = a = â = 0).
+    pub fn at_rest(method: GeneralizedAlpha, q: &[f64]) -> Motion {
+        let n = q.len();
+        Motion { method, q: q.to_vec(), v: vec![0.0; n], a: vec![0.0; n], ah: vec![0.0; n] }
+    }
+
+    pub fn method(&self) -> GeneralizedAlpha {
+        self.method
+    }
+
+    /// Number of coordinates.
+    pub fn len(&self) -> usize {
+        self.q.len()
+    }
+
+    pub fn is_empty(&self) -> bool {
+        self.q.is_empty()
+    }
+
+    pub fn q(&self) -> &[f64] {
+        &self.q
+    }
+
+    pub fn v(&self) -> &[f64] {
+        &self.v
+    }
+
+    pub fn a(&self) -> &[f64] {
+        &self.a
+    }
+
+    /// Back to rest at `q` (of the same length).
+    pub fn rest_at(&mut self, q: &[f64]) {
+        self.q.copy_from_slice(q);
+        self.v.iter_mut().for_each(|x| *x = 0.0);
+        self.a.iter_mut().for_each(|x| *x = 0.0);
+        self.ah.iter_mut().for_each(|x| *x = 0.0);
+    }
+
+    /// Sets the coordinates and velocities (initial conditions).
+    pub fn set_position(&mut self, q: &[f64], v: &[f64]) {
+        self.q.copy_from_slice(q);
+        self.v.copy_from_slice(v);
+    }
+
+    /// Sets the accelerations that the equations of motion give for the current `q`
+    /// and `v`, and the pseudo-accelerations to them: the method's start (Arnold &
+    /// Brüls 2007, `â_0 = a_0`), also after a discontinuous input.
+    pub fn set_acceleration(&mut self, a: &[f64]) {
+        self.a.copy_from_slice(a);
+        self.ah.copy_from_slice(a);
+    }
+
+    /// The predictor of a step `h` into `q1`: `q + h v + ½h² â` (constant
+    /// pseudo-acceleration; for a linear system any start is exact after one solve).
+    pub fn predict(&self, h: f64, q1: &mut [f64]) {
+        let u = self.method.with_step(h);
+        for (q1, ((q, v), ah)) in q1.iter_mut().zip(self.q.iter().zip(&self.v).zip(&self.ah)) {
+            *q1 = u.predict(*q, *v, *ah);
+        }
+    }
+
+    /// The end-of-step velocities `v1` and accelerations `a1` of a step `h` that ends
+    /// at `q1`: Newmark's update above, affine in `q1`.
+    pub fn end_of_step(&self, h: f64, q1: &[f64], v1: &mut [f64], a1: &mut [f64]) {
+        let u = self.method.with_step(h);
+        let n = self.q.len();
+        let (q1, q0, v0, a0, ah0) = (&q1[..n], &self.q[..n], &self.v[..n], &self.a[..n], &self.ah[..n]);
+        let (v1, a1) = (&mut v1[..n], &mut a1[..n]);
+        for i in 0..n {
+            let (_, v, a) = u.end_of_step(q1[i], q0[i], v0[i], a0[i], ah0[i]);
+            v1[i] = v;
+            a1[i] = a;
+        }
+    }
+
+    /// Accepts the step `h` that ends at `q1`: the state moves to the end of the step,
+    /// and `q1` receives the old coordinates (a scratch vector for the next step).
+    pub fn advance(&mut self, h: f64, q1: &mut Vec<f64>) {
+        let u = self.method.with_step(h);
+        for ((((q1, q), v), a), ah) in q1.iter().zip(&self.q).zip(&mut self.v).zip(&mut self.a).zip(&mut self.ah) {
+            (*ah, *v, *a) = u.end_of_step(*q1, *q, *v, *a, *ah);
+        }
+        std::mem::swap(&mut self.q, q1);
+    }
+
+    /// Writes `q, v, a, â` (the coefficients follow from the parameters).
+    pub fn write(&self, w: &mut StateWriter) {
+        for x in [&self.q, &self.v, &self.a, &self.ah] {
+            w.f64s(x);
+        }
+    }
+
+    /// Restores what [`Self::write`] wrote, for the same number of coordinates.
+    pub fn read(&mut self, r: &mut StateReader) -> Result<(), String> {
+        for x in [&mut self.q, &mut self.v, &mut self.a, &mut self.ah] {
+            r.f64s_into(x)?;
+        }
+        Ok(())
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -172,5 +302,35 @@ mod tests {
             // Dissipation at 125 steps per period: at most 0.05 % per step (0.017 % at ρ∞ = 0).
             assert!(small <= 1.0 + 1e-12 && small > 1.0 - 5e-4, "ρ∞ {rho}: radius {small} at ωh = 0.05");
         }
+    }
+
+    /// A step taken through `Motion` equals the scalar update, the state round-trips
+    /// through its serialisation, and a changed step size keeps the method's memory.
+    #[test]
+    fn motion_steps_and_round_trips() {
+        let g = GeneralizedAlpha::new(0.3);
+        let mut m = Motion::at_rest(g, &[1.0, 2.0]);
+        m.set_position(&[1.0, 2.0], &[0.1, -0.2]);
+        m.set_acceleration(&[-1.0, 0.5]);
+        for h in [1e-3, 1.5e-3, 1e-3] {
+            let mut q1 = vec![0.0; 2];
+            m.predict(h, &mut q1);
+            q1[0] += 1e-7;
+            let (mut v1, mut a1) = (vec![0.0; 2], vec![0.0; 2]);
+            m.end_of_step(h, &q1, &mut v1, &mut a1);
+            let expected: Vec<_> = (0..2).map(|i| g.with_step(h).end_of_step(q1[i], m.q[i], m.v[i], m.a[i], m.ah[i])).collect();
+            m.advance(h, &mut q1);
+            for i in 0..2 {
+                assert_eq!((m.ah[i], m.v[i], m.a[i]), expected[i]);
+                assert_eq!((v1[i], a1[i]), (expected[i].1, expected[i].2));
+            }
+        }
+        let mut w = StateWriter::new();
+        m.write(&mut w);
+        let bytes = w.into_inner();
+        let mut back = Motion::at_rest(g, &[0.0, 0.0]);
+        back.read(&mut StateReader::new(&bytes)).unwrap();
+        assert_eq!(back, m);
+        assert!(Motion::at_rest(g, &[0.0]).read(&mut StateReader::new(&bytes)).is_err());
     }
 }
