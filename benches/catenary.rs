@@ -10,11 +10,20 @@
 //! (`CATENARY_WIRES=linear` or `nonlinear` for one of them). `CATENARY_PRESAG=0.055`
 //! overrides the preset's pre-sag [m], `CATENARY_KMH=250,300` adds speeds before the
 //! timed one (the last).
+//!
+//! Then the `PantographCatenary` FMU itself, driven through its `Model` interface as
+//! the FMI layer drives it (`do_step` and the outputs after each, no dlopen, no
+//! Python), default preset at 300 km/h over the whole line, at the communication
+//! steps of `CATENARY_FMU_STEPS` (default `0.002,0.001`: a multiple of `solver.step`
+//! and one that takes 1 ms substeps); target: at least 10 times faster than real time
+//! at 1 ms. `CATENARY_FMU_STEPS=none` skips it.
 
 use railfmu::catenary::design::Preset;
 use railfmu::catenary::dynamics::{Catenary, ContactLoad, Options};
 use railfmu::catenary::pantograph::{Formulation, Pantograph};
 use railfmu::catenary::statistics::ContactStatistics;
+use railfmu::models::PantographCatenary;
+use railfmu_fmi::{Context, Model, StepOutcome, Values};
 use std::time::Instant;
 
 fn rss_kb(field: &str) -> u64 {
@@ -115,6 +124,49 @@ fn run(step: f64, element: Option<f64>, nonlinear: bool, speed: f64) -> f64 {
     simulated / cpu
 }
 
+/// The FMU at communication step `h` [s] from the first support to 5 m before the
+/// end of the line at `kmh`; returns the real-time factor on CPU time.
+fn fmu_run(h: f64, kmh: f64) -> f64 {
+    let info = PantographCatenary::info();
+    let vr = |name: &str| info.variables.iter().find(|v| v.name == name).unwrap_or_else(|| panic!("no variable {name}")).value_reference;
+    let mut values = Values::from_start(&info.variables);
+    values.put(vr("speed"), railfmu_fmi::Value::Real(kmh / 3.6));
+    let ctx = Context { resources: ".".into(), tolerance: None, start_time: 0.0, stop_time: None };
+    let mut model = PantographCatenary::new();
+    let t0 = Instant::now();
+    model.initialize(&ctx, &mut values).unwrap();
+    let build = t0.elapsed().as_secs_f64();
+    let length = match values.get(vr("catenary.length")) {
+        Some(railfmu_fmi::Value::Real(l)) => *l,
+        other => panic!("catenary.length: {other:?}"),
+    };
+    let steps = ((length - 5.0) / (kmh / 3.6) / h).floor() as usize;
+    let c1 = cpu_s();
+    let mut t = 0.0;
+    for _ in 0..steps {
+        let outcome = model.do_step(&ctx, &values, t, h);
+        assert_eq!(outcome, StepOutcome::Completed, "at t = {t} s");
+        model.update_outputs(&mut values);
+        t += h;
+    }
+    let cpu = cpu_s() - c1;
+    let stat = |name: &str| match values.get(vr(name)) {
+        Some(railfmu_fmi::Value::Real(x)) => *x,
+        _ => f64::NAN,
+    };
+    println!(
+        "FMU, communication step {:.2} ms, {kmh:.0} km/h: initialisation {build:.2} s, CPU {cpu:.2} s for {t:.2} s simulated ({:.1}× real time, {:.1} µs per step); mean {:.2} N, std {:.2} N, max {:.2} N, min {:.2} N",
+        h * 1e3,
+        t / cpu,
+        cpu / steps as f64 * 1e6,
+        stat("stats.mean"),
+        stat("stats.std"),
+        stat("stats.max"),
+        stat("stats.min"),
+    );
+    t / cpu
+}
+
 fn main() {
     let args: Vec<f64> = std::env::args().skip(1).filter_map(|a| a.parse().ok()).collect();
     let step = args.first().copied().unwrap_or(2e-3);
@@ -143,6 +195,22 @@ fn main() {
         println!(
             "{} wires: real-time factor (CPU) over {repeats} runs: median {:.1}×, best {:.1}×, worst {:.1}×",
             if nonlinear { "nonlinear" } else { "linearised" },
+            factors[repeats / 2],
+            factors[repeats - 1],
+            factors[0]
+        );
+    }
+    let fmu_steps: Vec<f64> = match std::env::var("CATENARY_FMU_STEPS").as_deref() {
+        Ok("none") => Vec::new(),
+        Ok(v) => v.split(',').filter_map(|x| x.trim().parse().ok()).collect(),
+        Err(_) => vec![2e-3, 1e-3],
+    };
+    for &h in &fmu_steps {
+        let mut factors: Vec<f64> = (0..repeats).map(|_| fmu_run(h, 300.0)).collect();
+        factors.sort_by(f64::total_cmp);
+        println!(
+            "FMU at {:.2} ms communication steps: real-time factor (CPU) over {repeats} runs: median {:.1}×, best {:.1}×, worst {:.1}× (target at 1 ms: 10×)",
+            h * 1e3,
             factors[repeats / 2],
             factors[repeats - 1],
             factors[0]

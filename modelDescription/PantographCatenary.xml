@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="PantographCatenary" guid="{c7d25970-e30d-4398-f42e-2c42b1aa0b67}" description="Pantograph running under an overhead contact line: ANCF contact and messenger wires with droppers, lumped-mass pantograph, penalty or constraint contact, EN 50318 contact-force statistics" author="railfmu" version="0.1.0" generationTool="railfmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="PantographCatenary" guid="{d1f5c9b3-8388-8826-0a8e-f115ca68076d}" description="Pantograph running under an overhead contact line: ANCF contact and messenger wires with droppers, lumped-mass pantograph, penalty or constraint contact, EN 50318 contact-force statistics" author="railfmu" version="0.1.0" generationTool="railfmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="PantographCatenary" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -276,7 +276,7 @@
       <Real declaredType="Length" unit="m" displayUnit="mm" min="0" start="0"/>
     </ScalarVariable>
     <!-- index 47 -->
-    <ScalarVariable name="solver.step" valueReference="46" description="Fixed integration step of catenary and pantograph; the communication step must be a multiple of it" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="solver.step" valueReference="46" description="Largest integration step of catenary and pantograph, and the sampling interval of the statistics: a communication step H takes ceil(H/solver.step) equal substeps, the inputs ramped linearly over it" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Time" unit="s" min="1e-6" max="0.01" start="0.002"/>
     </ScalarVariable>
     <!-- index 48 -->

@@ -44,7 +44,7 @@ use super::pantograph::Formulation;
 use super::band::{BandCholesky, Local};
 use super::sparse::{Assembly, Matrix, Pair};
 use super::statics::{self, StaticState};
-use crate::solver::{GeneralizedAlpha, Motion};
+use crate::solver::{GeneralizedAlpha, Motion, StepCache};
 use railfmu_fmi::state::{StateReader, StateWriter};
 use std::fmt;
 use std::sync::Arc;
@@ -189,17 +189,15 @@ pub struct Catenary {
     /// Internal force of the wires and supports at the static state.
     f_structure: Vec<f64>,
     gravity: Vec<f64>,
-    /// Factor of `A₀`, shared by clones (it never changes once computed).
-    factor: Arc<BandCholesky>,
-    /// Per dropper: its direction `u` (messenger +n, contact wire −n) and `A₀⁻¹u`.
+    /// The step matrices of the step sizes met most recently, the current one
+    /// (`options.step`) last.
+    steps: StepCache<StepMatrix>,
+    /// Per dropper: its direction `u` (messenger +n, contact wire −n).
     dropper_u: Vec<Sparse4>,
-    dropper_z: Vec<Local>,
     /// Static elongation `d − L` of each dropper [m].
     dropper_elongation: Vec<f64>,
     /// Mass and structure stiffness on one pattern, for the residual.
     mk: Pair,
-    /// Columns `A₀⁻¹e_j` of the contact wire's vertical coordinates, most recent last.
-    columns: Vec<(usize, Local)>,
     // State.
     t: f64,
     /// Coordinates, velocities and the integrator's memory.
@@ -214,6 +212,22 @@ pub struct Catenary {
 }
 
 const COLUMN_CACHE: usize = 12;
+
+/// Step sizes whose step matrix is kept: a master alternating two or three
+/// communication steps (and the substeps they give) finds them all.
+const STEP_CACHE: usize = 4;
+
+/// The step matrix `A₀` of one step size factorised, and the responses to it that
+/// the steps reuse. Its parts never change once made, so that clones (FMI get/set
+/// FMU state) share them; only the contact columns grow as the pantograph moves.
+#[derive(Clone)]
+struct StepMatrix {
+    factor: Arc<BandCholesky>,
+    /// Per dropper `A₀⁻¹u`.
+    dropper_z: Arc<[Local]>,
+    /// Columns `A₀⁻¹e_j` of the contact wire's vertical coordinates, most recent last.
+    columns: Vec<(usize, Local)>,
+}
 
 impl Catenary {
     /// The catenary of a design: mesh, form finding, step matrix.
@@ -269,10 +283,12 @@ impl Catenary {
             f_structure,
             gravity,
             // A placeholder until `factorise` below.
-            factor: Arc::new(BandCholesky::identity(n)),
+            steps: StepCache::new(
+                STEP_CACHE,
+                f64::NAN,
+                StepMatrix { factor: Arc::new(BandCholesky::identity(n)), dropper_z: Arc::from(Vec::new()), columns: Vec::new() },
+            ),
             dropper_u,
-            dropper_z: Vec::new(),
-            columns: Vec::new(),
             t: 0.0,
             motion: Motion::at_rest(GeneralizedAlpha::new(options.rho_inf), &qs),
             last_contact: None,
@@ -285,14 +301,14 @@ impl Catenary {
             statics,
             options,
         };
-        cat.factorise()?;
+        let first = cat.factorise(options.step)?;
+        cat.steps = StepCache::new(STEP_CACHE, options.step, first);
         Ok(cat)
     }
 
-    /// Builds and factorises `A₀` for the current step and coefficients.
-    fn factorise(&mut self) -> Result<(), CatenaryError> {
+    /// Builds and factorises `A₀` for step `h` and the method's coefficients.
+    fn factorise(&self, h: f64) -> Result<StepMatrix, CatenaryError> {
         let n = self.mesh.ndof();
-        let h = self.options.step;
         let (ra, rb) = self.mesh.rayleigh;
         let alpha = self.motion.method();
         let (mw, cw) = (alpha.mass_weight(h), alpha.damping_weight(h));
@@ -317,19 +333,29 @@ impl Catenary {
         a.add_scaled(&k, ck);
         a.add_scaled(&kd, 1.0);
         a.constrain(&self.mesh.fixed);
-        self.factor = Arc::new(BandCholesky::new(&a.build()).map_err(CatenaryError::Invalid)?);
-        self.columns.clear();
-        self.dropper_z = self.dropper_u.iter().map(|u| self.factor.solve_local(u)).collect();
-        Ok(())
+        let factor = BandCholesky::new(&a.build()).map_err(CatenaryError::Invalid)?;
+        let dropper_z = self.dropper_u.iter().map(|u| factor.solve_local(u)).collect();
+        Ok(StepMatrix { factor: Arc::new(factor), dropper_z, columns: Vec::new() })
     }
 
-    /// Changes the time step (refactorises).
+    /// Changes the time step: the generalised-α update holds for any step sequence
+    /// (its memory is the end of the last step), only `A₀` depends on `h`. The step
+    /// matrices of the last few step sizes are kept, so that returning to one costs
+    /// nothing; a new one is factorised (about as long as 100 steps on the EN 50318
+    /// line). Step sizes are told apart by their bits. On an error the step stays.
     pub fn set_step(&mut self, step: f64) -> Result<(), CatenaryError> {
         if !(step.is_finite() && step > 0.0) {
             return Err(CatenaryError::Invalid(format!("catenary time step must be positive (got {step})")));
         }
+        if step.to_bits() == self.options.step.to_bits() {
+            return Ok(());
+        }
+        if !self.steps.select(step) {
+            let m = self.factorise(step)?;
+            self.steps.insert(step, m);
+        }
         self.options.step = step;
-        self.factorise()
+        Ok(())
     }
 
     pub fn options(&self) -> &Options {
@@ -439,25 +465,28 @@ impl Catenary {
     /// `columns`, weight); anchored coordinates take no load and do not move.
     fn contact_columns(&mut self, n: &Sparse4) -> Vec<(usize, f64)> {
         let needed: Vec<(usize, f64)> = n.iter().copied().filter(|&(j, w)| !self.mesh.fixed[j] && w != 0.0).collect();
+        let m = self.steps.current_mut();
         for &(j, _) in &needed {
-            if self.columns.iter().any(|(c, _)| *c == j) {
+            if m.columns.iter().any(|(c, _)| *c == j) {
                 continue;
             }
             // Evict the oldest column that this contact point does not use.
-            if self.columns.len() >= COLUMN_CACHE {
-                if let Some(k) = self.columns.iter().position(|(c, _)| !needed.iter().any(|(d, _)| d == c)) {
-                    self.columns.remove(k);
+            if m.columns.len() >= COLUMN_CACHE {
+                if let Some(k) = m.columns.iter().position(|(c, _)| !needed.iter().any(|(d, _)| d == c)) {
+                    m.columns.remove(k);
                 }
             }
-            self.columns.push((j, self.factor.solve_local(&[(j, 1.0)])));
+            let column = m.factor.solve_local(&[(j, 1.0)]);
+            m.columns.push((j, column));
         }
-        needed.into_iter().map(|(j, w)| (self.columns.iter().position(|(c, _)| *c == j).unwrap(), w)).collect()
+        needed.into_iter().map(|(j, w)| (m.columns.iter().position(|(c, _)| *c == j).unwrap(), w)).collect()
     }
 
     /// `xᵀ A₀⁻¹ n` for a sparse `x`, from the columns of `n`.
     #[inline]
     fn dot_columns(&self, x: &Sparse4, cols: &[(usize, f64)]) -> f64 {
-        cols.iter().map(|&(k, w)| w * dot4_local(x, &self.columns[k].1)).sum()
+        let columns = &self.steps.current().columns;
+        cols.iter().map(|&(k, w)| w * dot4_local(x, &columns[k].1)).sum()
     }
 
     /// Residual `f_ext − M a − C v − f_int` at the end of the step for the end-of-step
@@ -609,8 +638,10 @@ impl Catenary {
                     }
                 }
             }
-            self.factor.solve_in_place(&mut r);
+            let m = self.steps.current();
+            m.factor.solve_in_place(&mut r);
             let y = &r;
+            let dz = &m.dropper_z;
             // Small system (Woodbury): μ for the slack droppers, then λ for the contact.
             let ns = slack.len();
             let solve_small = |with_contact: bool| -> Option<Vec<f64>> {
@@ -620,7 +651,7 @@ impl Catenary {
                 for (p, &i) in slack.iter().enumerate() {
                     let k = self.mesh.droppers[i].stiffness;
                     for (s, &j) in slack.iter().enumerate() {
-                        a[p * m + s] = dot4_local(&self.dropper_u[i], &self.dropper_z[j]);
+                        a[p * m + s] = dot4_local(&self.dropper_u[i], &dz[j]);
                     }
                     a[p * m + p] -= 1.0 / (c * k);
                     b[p] = dot4(&self.dropper_u[i], y);
@@ -630,7 +661,7 @@ impl Catenary {
                 }
                 if let (true, Some((free, flex, _)), Some(nv)) = (with_contact, head, &nv) {
                     for (s, &j) in slack.iter().enumerate() {
-                        a[ns * m + s] = -dot4_local(nv, &self.dropper_z[j]);
+                        a[ns * m + s] = -dot4_local(nv, &dz[j]);
                     }
                     a[ns * m + ns] = c * ntzn + flex;
                     b[ns] = free - dot4(nv, &self.q1) - dot4(nv, y);
@@ -657,12 +688,13 @@ impl Catenary {
             for (q1, y) in self.q1.iter_mut().zip(y.iter()) {
                 *q1 += y;
             }
+            let m = self.steps.current();
             for (p, &j) in slack.iter().enumerate() {
-                self.dropper_z[j].add_scaled_to(-sol[p], &mut self.q1);
+                m.dropper_z[j].add_scaled_to(-sol[p], &mut self.q1);
             }
             if in_contact {
                 for &(k, w) in &cols {
-                    self.columns[k].1.add_scaled_to(c * w * lambda, &mut self.q1);
+                    m.columns[k].1.add_scaled_to(c * w * lambda, &mut self.q1);
                 }
             }
             // Linearised wires: the update is exact unless a dropper changed state.
@@ -743,5 +775,58 @@ impl Catenary {
         BandCholesky::new(&self.mass).map_err(CatenaryError::Invalid)?.solve_in_place(&mut r);
         self.motion.set_acceleration(&r);
         Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::catenary::design::en50318_2018_simple_catenary;
+
+    /// A pan-head running over two spans with steps alternating between 1 ms, 1.5 ms
+    /// and 0.5 ms: each size is factorised once (coming back to it finds the same
+    /// factor), and a catenary restored from the state halfway, whose cache holds
+    /// only its construction step, continues bit-identically.
+    #[test]
+    fn alternating_steps_reuse_their_factorisation() {
+        let mut d = en50318_2018_simple_catenary();
+        d.spans = 2;
+        d.evaluated_spans = 0..2;
+        let options = Options { step: 1e-3, nonlinear: false, ..Options::default() };
+        let mut a = Catenary::new(&d, options).unwrap();
+        let mut b = Catenary::new(&d, options).unwrap();
+        let head = a.contact_wire_height(30.0).unwrap() + 120.0 / 5e4;
+        let load = |x: f64| ContactLoad::Head { x, head_free: head, head_compliance: 1e-4, formulation: Formulation::Elastic, stiffness: 5e4 };
+        let steps = [1e-3, 1.5e-3, 5e-4, 1.5e-3];
+        let mut seen: Vec<(f64, *const BandCholesky)> = Vec::new();
+        let (mut x, mut saved, mut after) = (30.0, Vec::new(), Vec::new());
+        for k in 0..60 {
+            let h = steps[k % steps.len()];
+            a.set_step(h).unwrap();
+            let factor = Arc::as_ptr(&a.steps.current().factor);
+            match seen.iter().find(|(s, _)| *s == h) {
+                Some(&(_, f)) => assert_eq!(f, factor, "step {h} was factorised again"),
+                None => seen.push((h, factor)),
+            }
+            x += 80.0 * h;
+            let force = a.step(&load(x)).unwrap().force;
+            if k == 29 {
+                let mut w = StateWriter::new();
+                a.write(&mut w);
+                saved = w.into_inner();
+            } else if k > 29 {
+                after.push((force, a.coordinates().to_vec()));
+            }
+        }
+        assert_eq!((seen.len(), a.steps.len()), (3, 3));
+        b.read(&mut StateReader::new(&saved)).unwrap();
+        let mut x = 30.0 + (0..30).map(|k| 80.0 * steps[k % steps.len()]).sum::<f64>();
+        for (k, (force, q)) in (30..60).zip(after) {
+            let h = steps[k % steps.len()];
+            b.set_step(h).unwrap();
+            x += 80.0 * h;
+            assert_eq!(b.step(&load(x)).unwrap().force, force, "step {k}");
+            assert_eq!(b.coordinates(), &q[..], "step {k}");
+        }
     }
 }

@@ -92,6 +92,8 @@ pub trait ContactWire: Send {
     fn write(&self, w: &mut StateWriter);
     /// Restores what [`ContactWire::write`] wrote.
     fn read(&mut self, r: &mut StateReader) -> Result<(), String>;
+    /// Changes the time step of the next steps [s].
+    fn set_step(&mut self, h: f64) -> Result<(), String>;
     fn boxed_clone(&self) -> Box<dyn ContactWire>;
 }
 
@@ -210,8 +212,12 @@ impl Pantograph {
         (k, c)
     }
 
-    /// Changes the time step (refactorises the 2×2 or 3×3 effective matrix).
+    /// Changes the time step (refactorises the 2×2 or 3×3 effective matrix: cheap
+    /// beside the catenary's step, so kept for the current step only).
     pub fn set_step(&mut self, h: f64) {
+        if h.to_bits() == self.h.to_bits() && !self.keff_inv.is_empty() {
+            return;
+        }
         self.h = h;
         let method = self.motion.method();
         let (cw, mw) = (method.damping_weight(h), method.mass_weight(h));

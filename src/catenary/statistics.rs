@@ -94,6 +94,10 @@ impl Butterworth4 {
 #[derive(Clone, Debug, PartialEq)]
 pub struct ContactStatistics {
     filter: Butterworth4,
+    /// Sampling interval of the filter and the statistics [s].
+    dt: f64,
+    /// Time since the last sample [s], for [`Self::push_step`].
+    phase: f64,
     /// Evaluation section [m] along the line.
     section: (f64, f64),
     /// Welford's running mean and sum of squared deviations (numerically stable).
@@ -128,6 +132,8 @@ impl ContactStatistics {
     pub fn new(dt: f64, section: (f64, f64)) -> Result<Self, String> {
         Ok(ContactStatistics {
             filter: Butterworth4::new(20.0, dt)?,
+            dt,
+            phase: 0.0,
             section,
             n: 0,
             mean: 0.0,
@@ -157,6 +163,40 @@ impl ContactStatistics {
         self.min = self.min.min(y);
         if lost {
             self.lost += 1;
+        }
+    }
+
+    /// The contact force over an integration step of `h` [s] that moved the contact
+    /// point from `x0` to `x1` [m] and the force from `f0` to `f1` [N], both taken as
+    /// linear in time over the step, sampled at the fixed interval `dt` of
+    /// [`Self::new`]: a sample falls wherever the time since the last one reaches
+    /// `dt`. A step of `dt` ends on a sample (its end values as they are, the same as
+    /// [`Self::push`]); other steps (an FMU's substeps of a communication step that
+    /// is no multiple of its solver step) are resampled, so that the filter, designed
+    /// for `dt`, and the statistics, which weigh every sample alike, see the same
+    /// uniform sampling at any step. `lost` tells from a force whether the pan-head
+    /// has left the wire.
+    pub fn push_step(&mut self, h: f64, (x0, f0): (f64, f64), (x1, f1): (f64, f64), lost: impl Fn(f64) -> bool) {
+        // Within this of a step's end a sample is the end itself, so that rounding in
+        // the sum of the steps never splits a sample off a step of exactly `dt`.
+        let tol = 1e-9 * self.dt;
+        // Time of the next sample from the start of the step.
+        let mut s = self.dt - self.phase;
+        loop {
+            if s > h + tol {
+                // The last sample was at s − dt (before the step when negative).
+                self.phase = h - (s - self.dt);
+                return;
+            }
+            if s >= h - tol {
+                self.push(x1, f1, lost(f1));
+                self.phase = 0.0;
+                return;
+            }
+            let w = s / h;
+            let f = f0 + (f1 - f0) * w;
+            self.push(x0 + (x1 - x0) * w, f, lost(f));
+            s += self.dt;
         }
     }
 
@@ -190,12 +230,13 @@ impl ContactStatistics {
     pub fn state(&self) -> Vec<f64> {
         let mut s = self.filter.state().to_vec();
         s.extend([self.n as f64, self.mean, self.m2, self.max, self.min, self.lost as f64, self.support_uplift_max, self.filtered]);
+        s.push(self.phase);
         s
     }
 
     pub fn set_state(&mut self, s: &[f64]) -> Result<(), String> {
-        if s.len() != 13 {
-            return Err(format!("statistics state has {} values, expected 13", s.len()));
+        if s.len() != 14 {
+            return Err(format!("statistics state has {} values, expected 14", s.len()));
         }
         self.filter.set_state(&s[..5]);
         self.n = s[5] as u64;
@@ -206,6 +247,7 @@ impl ContactStatistics {
         self.lost = s[10] as u64;
         self.support_uplift_max = s[11];
         self.filtered = s[12];
+        self.phase = s[13];
         Ok(())
     }
 }
@@ -295,5 +337,47 @@ mod tests {
         b.push(0.6, 3.0, false);
         assert_eq!(a.summary(), b.summary());
         assert!(Butterworth4::new(20.0, 0.03).is_err());
+    }
+
+    /// Steps of `dt` give exactly what `push` gives; steps of dt/2, 1.5 dt and a
+    /// mixture, with the force linear in between, give the same samples.
+    #[test]
+    fn steps_of_any_length_are_resampled_at_dt() {
+        let dt = 2e-3;
+        let force = |t: f64| 120.0 + 30.0 * (2.0 * PI * 3.0 * t).sin() + 20.0 * (2.0 * PI * 7.0 * t).cos();
+        // (The section's ends lie between samples: rounding in the sum of the steps
+        // cannot move a sample across them.)
+        let run = |steps: &dyn Fn(usize) -> f64| {
+            let mut s = ContactStatistics::new(dt, (0.5005, 1.5005)).unwrap();
+            let (mut t, mut k) = (0.0, 0);
+            while t < 2.0 {
+                let h = steps(k);
+                s.push_step(h, (t, force(t)), (t + h, force(t + h)), |f| f <= 0.0);
+                t += h;
+                k += 1;
+            }
+            s.summary()
+        };
+        let mut plain = ContactStatistics::new(dt, (0.5005, 1.5005)).unwrap();
+        let mut t = 0.0;
+        while t < 2.0 {
+            t += dt;
+            plain.push(t, force(t), false);
+        }
+        assert_eq!(run(&|_| dt), plain.summary());
+        let reference = plain.summary();
+        for (label, steps) in [
+            ("dt/2", &(|_| dt / 2.0) as &dyn Fn(usize) -> f64),
+            ("1.5 dt", &|_| 1.5 * dt),
+            ("mixed", &|k| [0.5, 1.5, 1.0, 0.25, 0.75, 3.0][k % 6] * dt),
+        ] {
+            let r = run(steps);
+            // Linear interpolation between step ends at most 6 ms apart errs by at most
+            // h²/8 · max|F''| = (6 ms)²/8 · (30 (6π)² + 20 (14π)²) N/s² = 0.22 N.
+            for (a, b) in [(r.mean, reference.mean), (r.std, reference.std), (r.max, reference.max), (r.min, reference.min)] {
+                assert!((a - b).abs() < 0.22, "{label}: {r:?} vs {reference:?}");
+            }
+            assert_eq!(r.samples, reference.samples, "{label}");
+        }
     }
 }

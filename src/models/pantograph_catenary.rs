@@ -98,6 +98,60 @@ const AUTO_RHO_INF: f64 = -1.0;
 /// A contact force beyond this [N] means the integration diverged.
 const DIVERGED_FORCE: f64 = 1e5;
 
+/// The shortest substep [s] (the least `solver.step`): below it the generalised-α
+/// update, which divides by βh², turns the round-off of the coordinates (up to
+/// ε·600 m along the line) into accelerations of metres per second squared.
+const MIN_STEP: f64 = 1e-6;
+
+/// Significant bits kept of a substep's ratio to `solver.step` (relative spacing
+/// 2⁻²⁸ ≈ 4e-9): masters compute step sizes as differences of communication points
+/// (fmpy's 1 ms steps vary in their last bits), and each distinct step size is a
+/// factorisation of the line's step matrix; rounded, they meet the same one, and
+/// ratios with short binary fractions (1, ½, ¾, ¼) stay exact.
+const STEP_RATIO_BITS: u32 = 28;
+
+/// The substeps of a communication step `h` for the largest step `max_step`:
+/// `n = ⌈h / max_step⌉` steps (a ratio within 1e-9 of an integer counts as that
+/// integer) of `h / n`, rounded to [`STEP_RATIO_BITS`] relative to `max_step`. So
+/// multiples of `max_step` take steps of exactly `max_step`, and the `n` substeps
+/// cover `h` to within 4e-9 of it.
+fn substeps(h: f64, max_step: f64) -> (usize, f64) {
+    let ratio = h / max_step;
+    let n = (ratio * (1.0 - 1e-9)).ceil().max(1.0);
+    let drop = 52 - STEP_RATIO_BITS;
+    let r = f64::from_bits(((ratio / n).to_bits() + (1u64 << (drop - 1))) & !((1u64 << drop) - 1));
+    (n as usize, max_step * r)
+}
+
+/// The inputs at an instant: the FMU ramps them linearly over a communication step,
+/// from their values at its start to the values set for it.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Inputs {
+    speed: f64,
+    uplift_force: f64,
+    base_z: f64,
+}
+
+impl Inputs {
+    fn of(values: &Values) -> Inputs {
+        Inputs { speed: values.real(V::Speed), uplift_force: values.real(V::UpliftForce), base_z: values.real(V::BaseZ) }
+    }
+
+    /// The inputs `k/n` of the way to `to` (exactly `to` at `k = n`).
+    fn towards(&self, to: &Inputs, k: usize, n: usize) -> Inputs {
+        if k == n {
+            return *to;
+        }
+        let w = k as f64 / n as f64;
+        let lerp = |a: f64, b: f64| a + (b - a) * w;
+        Inputs { speed: lerp(self.speed, to.speed), uplift_force: lerp(self.uplift_force, to.uplift_force), base_z: lerp(self.base_z, to.base_z) }
+    }
+
+    fn as_array(&self) -> [f64; 3] {
+        [self.speed, self.uplift_force, self.base_z]
+    }
+}
+
 fn variables() -> Vec<Variable> {
     use V::*;
     // Design values: -1 selects the preset's value, so the minimum is -1.
@@ -158,7 +212,7 @@ fn variables() -> Vec<Variable> {
         Variable::real(ContactStiffness, "contact.stiffness", 50_000.0).parameter().quantity(Q::TranslationalStiffness).min(1.0).describe("Penalty stiffness of the elastic contact formulation (EN 50318: 50 kN/m)"),
         Variable::string(Formulation, "contact.formulation", "ECF").parameter().describe("ECF: penalty contact, loss of contact allowed; CCF: Lagrange multiplier, no separation"),
         Variable::real(StartPosition, "pantograph.start_position", 0.0).parameter().quantity(Q::Length).min(0.0).describe("Position of the contact point along the catenary at the start (0: the first support)"),
-        Variable::real(Step, "solver.step", 2e-3).parameter().quantity(Q::Time).min(1e-6).max(0.01).describe("Fixed integration step of catenary and pantograph; the communication step must be a multiple of it"),
+        Variable::real(Step, "solver.step", 2e-3).parameter().quantity(Q::Time).min(MIN_STEP).max(0.01).describe("Largest integration step of catenary and pantograph, and the sampling interval of the statistics: a communication step H takes ceil(H/solver.step) equal substeps, the inputs ramped linearly over it"),
         calc(LineLength, "catenary.length", Q::Length, "Length of the modelled catenary; the pantograph must stay on it"),
         calc(WaveSpeed, "contact_wire.wave_speed", Q::Velocity, "Wave propagation speed on the contact wire, sqrt(T/rho A)"),
         out(ContactForce, "contact.force", Q::Force, "Contact force between pan-head and contact wire (unfiltered)"),
@@ -208,7 +262,11 @@ struct Run {
     head_ref: f64,
     x: f64,
     force: f64,
-    h: f64,
+    /// Largest integration step, `solver.step` [s].
+    max_step: f64,
+    /// The inputs at the last communication point, where the next step's ramps
+    /// start (and what the outputs were computed with).
+    inputs: Inputs,
     /// Indices of the supports of the evaluation section.
     supports: Vec<usize>,
 }
@@ -225,7 +283,8 @@ impl Clone for Run {
             head_ref: self.head_ref,
             x: self.x,
             force: self.force,
-            h: self.h,
+            max_step: self.max_step,
+            inputs: self.inputs,
             supports: self.supports.clone(),
         }
     }
@@ -349,6 +408,9 @@ impl ContactWire for AncfLine {
         let load = ContactLoad::Head { x, head_free, head_compliance, formulation, stiffness };
         self.cat.step(&load).map(|o| o.force).map_err(|e| e.to_string())
     }
+    fn set_step(&mut self, h: f64) -> Result<(), String> {
+        self.cat.set_step(h).map_err(|e| e.to_string())
+    }
     fn write(&self, w: &mut StateWriter) {
         self.cat.write(w)
     }
@@ -427,32 +489,39 @@ impl Run {
             head_ref,
             x: x0,
             force,
-            h,
+            max_step: h,
+            inputs: Inputs::of(values),
             supports,
         };
         Ok(run)
     }
 
-    fn uplift_force(&self, values: &Values) -> f64 {
-        self.pantograph.design().uplift(values.real(V::Speed)) + values.real(V::UpliftForce)
+    /// The uplift force on the lowest frame for the inputs `u` [N].
+    fn uplift_force(&self, u: &Inputs) -> f64 {
+        self.pantograph.design().uplift(u.speed) + u.uplift_force
     }
 
-    /// One integration step with the inputs of `values`.
-    fn step(&mut self, values: &Values, base_next: (f64, f64)) -> Result<(), String> {
-        let speed = values.real(V::Speed);
-        // Also catches NaN.
-        if speed.is_nan() || speed < 0.0 {
-            return Err(format!("speed {speed} m/s is negative: the pantograph runs forwards only"));
-        }
-        let x1 = self.x + speed * self.h;
+    /// Sets the step of catenary and pantograph [s].
+    fn set_step(&mut self, h: f64) -> Result<(), String> {
+        self.line.set_step(h)?;
+        self.pantograph.set_step(h);
+        Ok(())
+    }
+
+    /// One integration step of `h`, the inputs ramped from `from` to `to` over it
+    /// and the base moving at `vb`: the contact point moves by the mean speed (exact
+    /// for the linear ramp), uplift and base act at the end of the step (where the
+    /// method's equations hold).
+    fn step(&mut self, h: f64, from: &Inputs, to: &Inputs, vb: f64) -> Result<(), String> {
+        let x1 = self.x + h * (0.5 * (from.speed + to.speed));
         if x1 > self.line.length() {
             return Err(format!(
                 "the pantograph ran off the modelled catenary, which ends at x = {:.2} m (stop earlier, start further back or model more spans)",
                 self.line.length()
             ));
         }
-        let uplift = self.uplift_force(values);
-        let prediction = self.pantograph.predict(uplift, base_next);
+        let uplift = self.uplift_force(to);
+        let prediction = self.pantograph.predict(uplift, (to.base_z, vb));
         let head_free = self.head_ref + prediction.head_free();
         let g_head = prediction.head_compliance();
         let force = self.line.step(x1, head_free, g_head, self.formulation, self.contact_stiffness)?;
@@ -464,9 +533,10 @@ impl Run {
             ));
         }
         self.pantograph.advance(&prediction, force);
+        let formulation = self.formulation;
+        self.stats.push_step(h, (self.x, self.force), (x1, force), |f| contact_lost(formulation, f));
         self.x = x1;
         self.force = force;
-        self.stats.push(x1, force, self.lost());
         let uplifts = self.line.support_uplift();
         for &i in &self.supports {
             self.stats.push_support_uplift(uplifts[i]);
@@ -475,8 +545,14 @@ impl Run {
     }
 
     fn lost(&self) -> bool {
-        self.formulation == Formulation::Elastic && self.force <= 0.0
+        contact_lost(self.formulation, self.force)
     }
+}
+
+/// Whether the contact force `force` [N] means that the pan-head has left the wire:
+/// only the penalty contact separates (the constraint's multiplier may pull).
+fn contact_lost(formulation: Formulation, force: f64) -> bool {
+    formulation == Formulation::Elastic && force <= 0.0
 }
 
 impl Model for PantographCatenary {
@@ -508,24 +584,39 @@ impl Model for PantographCatenary {
 
     fn do_step(&mut self, _ctx: &Context, values: &Values, t: f64, h: f64) -> StepOutcome {
         let run = self.run.as_mut().expect("initialized before stepping");
-        let n = (h / run.h).round();
-        if n < 1.0 || (n * run.h - h).abs() > 1e-9 * h.max(run.h) {
+        if h < MIN_STEP {
             return StepOutcome::Discard {
                 reached: t,
-                reason: format!("the communication step {h} s is not a multiple of solver.step = {} s", run.h),
+                reason: format!("the communication step {h} s is shorter than the shortest integration step {MIN_STEP} s"),
                 terminal: false,
             };
         }
-        // The base moves linearly over the communication step to its new input value.
-        let (z0, _) = run.pantograph.base();
-        let z1 = values.real(V::BaseZ);
-        let vb = (z1 - z0) / h;
-        for i in 0..n as usize {
-            let zb = z0 + (z1 - z0) * (i + 1) as f64 / n;
-            if let Err(reason) = run.step(values, (zb, vb)) {
-                return StepOutcome::Discard { reached: t + i as f64 * run.h, reason, terminal: true };
+        let to = Inputs::of(values);
+        // Also catches NaN.
+        if !(to.speed >= 0.0) {
+            return StepOutcome::Discard {
+                reached: t,
+                reason: format!("speed {} m/s is negative: the pantograph runs forwards only", to.speed),
+                terminal: true,
+            };
+        }
+        let (n, hs) = substeps(h, run.max_step);
+        if let Err(reason) = run.set_step(hs) {
+            return StepOutcome::Discard { reached: t, reason, terminal: false };
+        }
+        // Every input moves linearly over the communication step from its value at
+        // the start to the one set for this step; the base at the constant rate that
+        // gives.
+        let from = run.inputs;
+        let vb = (to.base_z - from.base_z) / h;
+        for i in 0..n {
+            let (a, b) = (from.towards(&to, i, n), from.towards(&to, i + 1, n));
+            if let Err(reason) = run.step(hs, &a, &b, vb) {
+                run.inputs = a;
+                return StepOutcome::Discard { reached: t + i as f64 * hs, reason, terminal: true };
             }
         }
+        run.inputs = to;
         StepOutcome::Completed
     }
 
@@ -540,7 +631,10 @@ impl Model for PantographCatenary {
         let overlap = if run.formulation == Formulation::Elastic { run.force.max(0.0) / run.contact_stiffness } else { 0.0 };
         values.set_real(V::HeadZ, run.head_ref + run.pantograph.head() - overlap);
         values.set_real(V::Uplift, run.line.uplift(x));
-        let uplift = run.uplift_force(values);
+        // With the inputs the state was reached with, not those set since: the outputs
+        // depend on the inputs only through the state (no direct feedthrough, as the
+        // ModelStructure declares).
+        let uplift = run.uplift_force(&run.inputs);
         values.set_real(V::BaseForce, run.pantograph.base_force(uplift));
         let s = run.stats.summary();
         values.set_real(V::StatsMean, s.mean);
@@ -557,6 +651,7 @@ impl Model for PantographCatenary {
         w.bool(self.run.is_some());
         if let Some(run) = &self.run {
             w.f64s(&[run.x, run.force]);
+            w.f64s(&run.inputs.as_array());
             run.pantograph.write(w);
             w.f64s(&run.stats.state());
             run.line.write(w);
@@ -574,6 +669,9 @@ impl Model for PantographCatenary {
         r.f64s_into(&mut head)?;
         run.x = head[0];
         run.force = head[1];
+        let mut inputs = [0.0; 3];
+        r.f64s_into(&mut inputs)?;
+        run.inputs = Inputs { speed: inputs[0], uplift_force: inputs[1], base_z: inputs[2] };
         run.pantograph.read(r)?;
         let mut stats = run.stats.state();
         r.f64s_into(&mut stats)?;
@@ -689,5 +787,99 @@ mod tests {
             assert_eq!(va.real(out), vb.real(out), "{out:?}");
         }
         assert!((va.real(V::ContactPosition) - 0.4 * 250.0 / 3.6).abs() < 1e-9);
+    }
+
+    #[test]
+    fn substeps_cover_any_communication_step() {
+        let s = 2e-3;
+        assert_eq!(substeps(2e-3, s), (1, 2e-3));
+        assert_eq!(substeps(0.1, s), (50, 2e-3));
+        assert_eq!(substeps(1e-3, s), (1, 2e-3 * 0.5));
+        assert_eq!(substeps(3e-3, s), (2, 2e-3 * 0.75));
+        assert_eq!(substeps(5e-4, s), (1, 2e-3 * 0.25));
+        // A master's step that differs in its last bits (fmpy's are differences of
+        // communication points) meets the same substep, so the same factorisation.
+        let jittered = (0.737 + 1e-3) - 0.737;
+        assert_ne!(jittered, 1e-3);
+        assert_eq!(substeps(jittered, s), (1, 1e-3));
+        for h in [1.3e-3, 2.7e-3, 7.77e-3, 1e-6, 0.0123, 4.000001e-3] {
+            let (n, hs) = substeps(h, s);
+            assert!(hs <= s && (n - 1) as f64 * s < h, "{h}: {n} × {hs}");
+            assert!((n as f64 * hs / h - 1.0).abs() < 4e-9, "{h}: {n} × {hs}");
+        }
+    }
+
+    /// Communication steps of 1, 3, 0.5, 2 and 1.3 ms in turn with moving inputs: every
+    /// step completes, the contact point moves by the mean of the ramped speed, and a
+    /// state saved halfway continues bit-identically in a fresh instance.
+    #[test]
+    fn any_communication_step_and_the_state_round_trips() {
+        let ctx = Context { resources: ".".into(), tolerance: None, start_time: 0.0, stop_time: None };
+        let mut v = two_spans();
+        let mut a = PantographCatenary::new();
+        a.initialize(&ctx, &mut v).unwrap();
+        // The speed ramps over the first step from its start value to the one set.
+        let v0 = v.real(V::Speed);
+        v.set_real(V::Speed, 50.0);
+        assert_eq!(a.do_step(&ctx, &v, 0.0, 0.01), StepOutcome::Completed);
+        let mut out = v.clone();
+        a.update_outputs(&mut out);
+        assert!((out.real(V::ContactPosition) - 0.01 * 0.5 * (v0 + 50.0)).abs() < 1e-12);
+        let steps = [1e-3, 3e-3, 5e-4, 2e-3, 1.3e-3];
+        let inputs = |v: &mut Values, k: usize| {
+            v.set_real(V::BaseZ, 2e-3 * (0.3 * k as f64).sin());
+            v.set_real(V::UpliftForce, 10.0 * (0.2 * k as f64).cos());
+        };
+        let mut t = 0.01;
+        for k in 0..100 {
+            inputs(&mut v, k);
+            let h = steps[k % steps.len()];
+            assert_eq!(a.do_step(&ctx, &v, t, h), StepOutcome::Completed, "step {k} of {h} s");
+            t += h;
+        }
+        let mut w = StateWriter::new();
+        a.write_state(&mut w);
+        let bytes = w.into_inner();
+        let mut b = PantographCatenary::new();
+        b.read_state(&mut StateReader::new(&bytes), &ctx, &v).unwrap();
+        for k in 100..150 {
+            inputs(&mut v, k);
+            let h = steps[k % steps.len()];
+            assert_eq!(a.do_step(&ctx, &v, t, h), StepOutcome::Completed);
+            assert_eq!(b.do_step(&ctx, &v, t, h), StepOutcome::Completed);
+            t += h;
+            let (mut va, mut vb) = (v.clone(), v.clone());
+            a.update_outputs(&mut va);
+            b.update_outputs(&mut vb);
+            for out in [V::ContactForce, V::ContactForceFiltered, V::HeadZ, V::Uplift, V::BaseForce, V::StatsMean, V::StatsStd, V::ContactPosition] {
+                assert_eq!(va.real(out), vb.real(out), "{out:?} after step {k}");
+            }
+        }
+        // (To the substeps' rounding, at most 4e-9 of each step.)
+        let mut out = v.clone();
+        a.update_outputs(&mut out);
+        let expected = 0.01 * 0.5 * (v0 + 50.0) + 50.0 * (t - 0.01);
+        assert!((out.real(V::ContactPosition) - expected).abs() < 4e-9 * expected, "{} vs {expected}", out.real(V::ContactPosition));
+    }
+
+    /// The outputs follow the inputs only through the state (no direct feedthrough,
+    /// as declared): setting new inputs changes no output before the next step.
+    #[test]
+    fn outputs_do_not_feed_through_the_inputs() {
+        let ctx = Context { resources: ".".into(), tolerance: None, start_time: 0.0, stop_time: None };
+        let mut v = two_spans();
+        let mut m = PantographCatenary::new();
+        m.initialize(&ctx, &mut v).unwrap();
+        assert_eq!(m.do_step(&ctx, &v, 0.0, 0.01), StepOutcome::Completed);
+        let mut before = v.clone();
+        m.update_outputs(&mut before);
+        let mut after = v.clone();
+        after.set_real(V::Speed, 20.0);
+        after.set_real(V::UpliftForce, 40.0);
+        after.set_real(V::BaseZ, 0.01);
+        m.update_outputs(&mut after);
+        for out in variables().iter().filter(|x| x.causality == railfmu_fmi::Causality::Output) {
+            assert_eq!(before.get(out.value_reference), after.get(out.value_reference), "{}", out.name);
+        }
     }
 }

@@ -1,12 +1,15 @@
 //! Time integration of the models' equations of motion: TR-BDF2 for first-order
 //! systems (the wheelset and the vehicle) and generalised-α for second-order
 //! structural systems (the catenary and the pantograph), each keeping its own memory
-//! behind private fields and serialising it for the FMU state.
+//! behind private fields and serialising it for the FMU state; and the cache of what
+//! a fixed-step integrator derives from its step size.
 
 mod generalized_alpha;
+mod step_cache;
 mod tr_bdf2;
 
 pub use generalized_alpha::{GeneralizedAlpha, Motion, Update};
+pub use step_cache::StepCache;
 pub use tr_bdf2::{Settings, StepFailure, TrBdf2};
 
 use nalgebra::allocator::Allocator;
