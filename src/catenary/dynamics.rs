@@ -18,10 +18,11 @@
 //! the step is then piecewise linear and one back-substitution is exact unless a
 //! dropper changes state.
 //!
-//! # Linear part factorised once
+//! # Linear part factorised once per step size
 //! The effective matrix of the step,
 //! `A₀ = (1−αm)/((1−αf)βh²) M + γ/(βh) C + K₀`, with `K₀` the tangent at the
-//! static state (all droppers taut), is factorised once (band `LDLᵀ`). Each step
+//! static state (all droppers taut), is factorised once per step size (band
+//! `LDLᵀ`; those of the last few sizes are kept, see [`Catenary::set_step`]). Each step
 //! is a Newton iteration on the exact residual (the wires' nonlinear elastic forces,
 //! the droppers' tension-only law) with `A₀` corrected exactly, by the
 //! Sherman–Morrison–Woodbury identity, for what is not linear:
@@ -341,8 +342,8 @@ impl Catenary {
     /// Changes the time step: the generalised-α update holds for any step sequence
     /// (its memory is the end of the last step), only `A₀` depends on `h`. The step
     /// matrices of the last few step sizes are kept, so that returning to one costs
-    /// nothing; a new one is factorised (about as long as 100 steps on the EN 50318
-    /// line). Step sizes are told apart by their bits. On an error the step stays.
+    /// nothing; a new one is factorised. Step sizes are told apart by their bits. On
+    /// an error the step stays.
     pub fn set_step(&mut self, step: f64) -> Result<(), CatenaryError> {
         if !(step.is_finite() && step > 0.0) {
             return Err(CatenaryError::Invalid(format!("catenary time step must be positive (got {step})")));
