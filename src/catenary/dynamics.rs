@@ -2,7 +2,8 @@
 //!
 //! # Integrator
 //! The generalised-α method in the form of Arnold & Brüls 2007
-//! ([`super::generalized_alpha`]): equilibrium at the end of the step,
+//! ([`crate::solver::GeneralizedAlpha`], its state a [`crate::solver::Motion`]):
+//! equilibrium at the end of the step,
 //! `M a_{n+1} + C v_{n+1} + f_int(q_{n+1}) = f_ext(t_{n+1})`, the contact force at
 //! `t_{n+1}`, the pantograph stepped by the same method. `ρ∞ = 1` is the
 //! trapezoidal rule. The constraint contact (a moving index-3 constraint) needs
@@ -17,10 +18,11 @@
 //! the step is then piecewise linear and one back-substitution is exact unless a
 //! dropper changes state.
 //!
-//! # Linear part factorised once
+//! # Linear part factorised once per step size
 //! The effective matrix of the step,
 //! `A₀ = (1−αm)/((1−αf)βh²) M + γ/(βh) C + K₀`, with `K₀` the tangent at the
-//! static state (all droppers taut), is factorised once (band `LDLᵀ`). Each step
+//! static state (all droppers taut), is factorised once per step size (band
+//! `LDLᵀ`; those of the last few sizes are kept, see [`Catenary::set_step`]). Each step
 //! is a Newton iteration on the exact residual (the wires' nonlinear elastic forces,
 //! the droppers' tension-only law) with `A₀` corrected exactly, by the
 //! Sherman–Morrison–Woodbury identity, for what is not linear:
@@ -39,13 +41,14 @@
 use super::ancf;
 use super::design::CatenaryDesign;
 use super::mesh::{dof, Layout, Mesh, D, Z};
-use super::generalized_alpha::GeneralizedAlpha;
 use super::pantograph::Formulation;
 use super::band::{BandCholesky, Local};
 use super::sparse::{Assembly, Matrix, Pair};
-use std::sync::Arc;
 use super::statics::{self, StaticState};
+use crate::solver::{GeneralizedAlpha, Motion, StepCache};
+use railfmu_fmi::state::{StateReader, StateWriter};
 use std::fmt;
+use std::sync::Arc;
 
 /// Settings of the integrator.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -181,31 +184,25 @@ pub struct Catenary {
     layout: Option<Layout>,
     statics: StaticState,
     options: Options,
-    alpha: GeneralizedAlpha,
     mass: Matrix,
     /// Tangent of the wires and supports at the static state (no droppers).
     k_structure: Matrix,
     /// Internal force of the wires and supports at the static state.
     f_structure: Vec<f64>,
     gravity: Vec<f64>,
-    /// Factor of `A₀`, shared by clones (it never changes once computed).
-    factor: Arc<BandCholesky>,
-    /// Per dropper: its direction `u` (messenger +n, contact wire −n) and `A₀⁻¹u`.
+    /// The step matrices of the step sizes met most recently, the current one
+    /// (`options.step`) last.
+    steps: StepCache<StepMatrix>,
+    /// Per dropper: its direction `u` (messenger +n, contact wire −n).
     dropper_u: Vec<Sparse4>,
-    dropper_z: Vec<Local>,
     /// Static elongation `d − L` of each dropper [m].
     dropper_elongation: Vec<f64>,
     /// Mass and structure stiffness on one pattern, for the residual.
     mk: Pair,
-    /// Columns `A₀⁻¹e_j` of the contact wire's vertical coordinates, most recent last.
-    columns: Vec<(usize, Local)>,
     // State.
     t: f64,
-    q: Vec<f64>,
-    v: Vec<f64>,
-    a: Vec<f64>,
-    /// Pseudo-acceleration of the generalised-α method (Arnold & Brüls 2007).
-    ah: Vec<f64>,
+    /// Coordinates, velocities and the integrator's memory.
+    motion: Motion,
     /// Contact at the end of the last step: position and force.
     last_contact: Option<(f64, f64)>,
     // Scratch.
@@ -216,6 +213,22 @@ pub struct Catenary {
 }
 
 const COLUMN_CACHE: usize = 12;
+
+/// Step sizes whose step matrix is kept: a master alternating two or three
+/// communication steps (and the substeps they give) finds them all.
+const STEP_CACHE: usize = 4;
+
+/// The step matrix `A₀` of one step size factorised, and the responses to it that
+/// the steps reuse. Its parts never change once made, so that clones (FMI get/set
+/// FMU state) share them; only the contact columns grow as the pantograph moves.
+#[derive(Clone)]
+struct StepMatrix {
+    factor: Arc<BandCholesky>,
+    /// Per dropper `A₀⁻¹u`.
+    dropper_z: Arc<[Local]>,
+    /// Columns `A₀⁻¹e_j` of the contact wire's vertical coordinates, most recent last.
+    columns: Vec<(usize, Local)>,
+}
 
 impl Catenary {
     /// The catenary of a design: mesh, form finding, step matrix.
@@ -264,7 +277,6 @@ impl Catenary {
         let (mass, k_structure) = (ma.build(), ks.build());
         let mk = Pair::new(&mass, &k_structure);
         let mut cat = Catenary {
-            alpha: GeneralizedAlpha::new(options.rho_inf),
             mass,
             k_structure,
             dropper_elongation,
@@ -272,15 +284,14 @@ impl Catenary {
             f_structure,
             gravity,
             // A placeholder until `factorise` below.
-            factor: Arc::new(BandCholesky::identity(n)),
+            steps: StepCache::new(
+                STEP_CACHE,
+                f64::NAN,
+                StepMatrix { factor: Arc::new(BandCholesky::identity(n)), dropper_z: Arc::from(Vec::new()), columns: Vec::new() },
+            ),
             dropper_u,
-            dropper_z: Vec::new(),
-            columns: Vec::new(),
             t: 0.0,
-            q: qs.clone(),
-            v: vec![0.0; n],
-            a: vec![0.0; n],
-            ah: vec![0.0; n],
+            motion: Motion::at_rest(GeneralizedAlpha::new(options.rho_inf), &qs),
             last_contact: None,
             q1: vec![0.0; n],
             work: [vec![0.0; n], vec![0.0; n], vec![0.0; n], vec![0.0; n]],
@@ -291,16 +302,17 @@ impl Catenary {
             statics,
             options,
         };
-        cat.factorise()?;
+        let first = cat.factorise(options.step)?;
+        cat.steps = StepCache::new(STEP_CACHE, options.step, first);
         Ok(cat)
     }
 
-    /// Builds and factorises `A₀` for the current step and coefficients.
-    fn factorise(&mut self) -> Result<(), CatenaryError> {
+    /// Builds and factorises `A₀` for step `h` and the method's coefficients.
+    fn factorise(&self, h: f64) -> Result<StepMatrix, CatenaryError> {
         let n = self.mesh.ndof();
-        let h = self.options.step;
         let (ra, rb) = self.mesh.rayleigh;
-        let (mw, cw) = (self.alpha.mass_weight(h), self.alpha.damping_weight(h));
+        let alpha = self.motion.method();
+        let (mw, cw) = (alpha.mass_weight(h), alpha.damping_weight(h));
         let cm = mw + cw * ra;
         let ck = cw * rb + 1.0;
         let mut a = Assembly::new(n);
@@ -322,19 +334,29 @@ impl Catenary {
         a.add_scaled(&k, ck);
         a.add_scaled(&kd, 1.0);
         a.constrain(&self.mesh.fixed);
-        self.factor = Arc::new(BandCholesky::new(&a.build()).map_err(CatenaryError::Invalid)?);
-        self.columns.clear();
-        self.dropper_z = self.dropper_u.iter().map(|u| self.factor.solve_local(u)).collect();
-        Ok(())
+        let factor = BandCholesky::new(&a.build()).map_err(CatenaryError::Invalid)?;
+        let dropper_z = self.dropper_u.iter().map(|u| factor.solve_local(u)).collect();
+        Ok(StepMatrix { factor: Arc::new(factor), dropper_z, columns: Vec::new() })
     }
 
-    /// Changes the time step (refactorises).
+    /// Changes the time step: the generalised-α update holds for any step sequence
+    /// (its memory is the end of the last step), only `A₀` depends on `h`. The step
+    /// matrices of the last few step sizes are kept, so that returning to one costs
+    /// nothing; a new one is factorised. Step sizes are told apart by their bits. On
+    /// an error the step stays.
     pub fn set_step(&mut self, step: f64) -> Result<(), CatenaryError> {
         if !(step.is_finite() && step > 0.0) {
             return Err(CatenaryError::Invalid(format!("catenary time step must be positive (got {step})")));
         }
+        if step.to_bits() == self.options.step.to_bits() {
+            return Ok(());
+        }
+        if !self.steps.select(step) {
+            let m = self.factorise(step)?;
+            self.steps.insert(step, m);
+        }
         self.options.step = step;
-        self.factorise()
+        Ok(())
     }
 
     pub fn options(&self) -> &Options {
@@ -343,7 +365,7 @@ impl Catenary {
 
     /// The integrator's coefficients, for a pantograph stepped alongside.
     pub fn integrator(&self) -> GeneralizedAlpha {
-        self.alpha
+        self.motion.method()
     }
 
     pub fn mesh(&self) -> &Mesh {
@@ -374,11 +396,11 @@ impl Catenary {
 
     /// Nodal coordinates now.
     pub fn coordinates(&self) -> &[f64] {
-        &self.q
+        self.motion.q()
     }
 
     pub fn velocities(&self) -> &[f64] {
-        &self.v
+        self.motion.v()
     }
 
     /// Start and end of the contact wire [m].
@@ -405,30 +427,31 @@ impl Catenary {
 
     /// Contact-wire height at `x` now [m].
     pub fn contact_wire_height(&self, x: f64) -> Result<f64, CatenaryError> {
-        self.wire_height(&self.q, x)
+        self.wire_height(self.motion.q(), x)
     }
 
     /// Contact-wire vertical velocity at `x` now [m/s].
     pub fn contact_wire_velocity(&self, x: f64) -> Result<f64, CatenaryError> {
-        Ok(dot4(&self.contact_vector(x)?, &self.v))
+        Ok(dot4(&self.contact_vector(x)?, self.motion.v()))
     }
 
     /// Uplift of the contact wire at `x` from its static position [m].
     pub fn uplift_at(&self, x: f64) -> Result<f64, CatenaryError> {
         let n = self.contact_vector(x)?;
-        Ok(dot4(&n, &self.q) - dot4(&n, &self.statics.q))
+        Ok(dot4(&n, self.motion.q()) - dot4(&n, &self.statics.q))
     }
 
     /// Uplift of the contact wire at each support (steady arm) from its static position
     /// [m], supports in order (the anchors at both ends included, always 0).
     pub fn support_uplift(&self) -> Vec<f64> {
         let Some(l) = &self.layout else { return Vec::new() };
-        l.support_contact_nodes.iter().map(|&node| self.q[dof(node, Z)] - self.statics.q[dof(node, Z)]).collect()
+        let q = self.motion.q();
+        l.support_contact_nodes.iter().map(|&node| q[dof(node, Z)] - self.statics.q[dof(node, Z)]).collect()
     }
 
     /// Current dropper tensions [N] (0: slack).
     pub fn dropper_forces(&self) -> Vec<f64> {
-        (0..self.mesh.droppers.len()).map(|i| self.mesh.dropper_tension(i, &self.q)).collect()
+        (0..self.mesh.droppers.len()).map(|i| self.mesh.dropper_tension(i, self.motion.q())).collect()
     }
 
     /// Vertical compliance of the contact wire at `x` over one step, dw/dF [m/N]
@@ -443,56 +466,55 @@ impl Catenary {
     /// `columns`, weight); anchored coordinates take no load and do not move.
     fn contact_columns(&mut self, n: &Sparse4) -> Vec<(usize, f64)> {
         let needed: Vec<(usize, f64)> = n.iter().copied().filter(|&(j, w)| !self.mesh.fixed[j] && w != 0.0).collect();
+        let m = self.steps.current_mut();
         for &(j, _) in &needed {
-            if self.columns.iter().any(|(c, _)| *c == j) {
+            if m.columns.iter().any(|(c, _)| *c == j) {
                 continue;
             }
             // Evict the oldest column that this contact point does not use.
-            if self.columns.len() >= COLUMN_CACHE {
-                if let Some(k) = self.columns.iter().position(|(c, _)| !needed.iter().any(|(d, _)| d == c)) {
-                    self.columns.remove(k);
+            if m.columns.len() >= COLUMN_CACHE {
+                if let Some(k) = m.columns.iter().position(|(c, _)| !needed.iter().any(|(d, _)| d == c)) {
+                    m.columns.remove(k);
                 }
             }
-            self.columns.push((j, self.factor.solve_local(&[(j, 1.0)])));
+            let column = m.factor.solve_local(&[(j, 1.0)]);
+            m.columns.push((j, column));
         }
-        needed.into_iter().map(|(j, w)| (self.columns.iter().position(|(c, _)| *c == j).unwrap(), w)).collect()
+        needed.into_iter().map(|(j, w)| (m.columns.iter().position(|(c, _)| *c == j).unwrap(), w)).collect()
     }
 
     /// `xᵀ A₀⁻¹ n` for a sparse `x`, from the columns of `n`.
     #[inline]
     fn dot_columns(&self, x: &Sparse4, cols: &[(usize, f64)]) -> f64 {
-        cols.iter().map(|&(k, w)| w * dot4_local(x, &self.columns[k].1)).sum()
+        let columns = &self.steps.current().columns;
+        cols.iter().map(|&(k, w)| w * dot4_local(x, &columns[k].1)).sum()
     }
 
     /// Residual `f_ext − M a − C v − f_int` at the end of the step for the end-of-step
     /// coordinates `q1`, with the end-of-step contact force `extra`, into `r`; the slack
     /// droppers into `slack`.
     fn residual(&mut self, r: &mut [f64], extra: Option<(&Sparse4, f64)>) {
-        let update = self.alpha.with_step(self.options.step);
-        let n = self.q.len();
+        let n = self.motion.len();
         let (ra, rb) = self.mesh.rayleigh;
         let [qa, va, aa, dq] = &mut self.work;
         let linear = !self.options.nonlinear;
-        let qs = &self.statics.q;
-        let (q1, q0, v0, a0, ah0, g, fs) =
-            (&self.q1[..n], &self.q[..n], &self.v[..n], &self.a[..n], &self.ah[..n], &self.gravity[..n], &self.f_structure[..n]);
-        let (qa, va, aa, dq, r, qs) = (&mut qa[..n], &mut va[..n], &mut aa[..n], &mut dq[..n], &mut r[..n], &qs[..n]);
-        // qa, va: coordinates and velocities at n+1; aa: acceleration at n+1 plus α·va
-        // (the mass-proportional damping); dq: q − q_s + β v for the linearised wires.
+        // va, aa: velocities and accelerations at n+1.
+        self.motion.end_of_step(self.options.step, &self.q1, va, aa);
+        let (q1, g, fs, qs) = (&self.q1[..n], &self.gravity[..n], &self.f_structure[..n], &self.statics.q[..n]);
+        let (qa, va, aa, dq, r) = (&mut qa[..n], &mut va[..n], &mut aa[..n], &mut dq[..n], &mut r[..n]);
+        // qa: coordinates at n+1; aa becomes the acceleration plus α·va (the
+        // mass-proportional damping); dq: q − q_s + β v for the linearised wires.
         // (Two branch-free loops, so that each vectorises.)
         if linear {
             for i in 0..n {
-                let (_, v1, a1) = update.end_of_step(q1[i], q0[i], v0[i], a0[i], ah0[i]);
-                aa[i] = a1 + ra * v1;
-                dq[i] = q1[i] - qs[i] + rb * v1;
+                aa[i] += ra * va[i];
+                dq[i] = q1[i] - qs[i] + rb * va[i];
                 r[i] = g[i] - fs[i];
             }
         } else {
             for i in 0..n {
-                let (_, v1, a1) = update.end_of_step(q1[i], q0[i], v0[i], a0[i], ah0[i]);
-                aa[i] = a1 + ra * v1;
+                aa[i] += ra * va[i];
                 qa[i] = q1[i];
-                va[i] = v1;
                 r[i] = g[i];
             }
         }
@@ -582,10 +604,7 @@ impl Catenary {
             _ => None,
         };
         // Predictor: constant pseudo-acceleration.
-        let update = self.alpha.with_step(h);
-        for (q1, ((q, v), ah)) in self.q1.iter_mut().zip(self.q.iter().zip(&self.v).zip(&self.ah)) {
-            *q1 = update.predict(*q, *v, *ah);
-        }
+        self.motion.predict(h, &mut self.q1);
         let cols = match (head, &nv) {
             (Some(_), Some(nv)) => self.contact_columns(nv),
             _ => Vec::new(),
@@ -620,8 +639,10 @@ impl Catenary {
                     }
                 }
             }
-            self.factor.solve_in_place(&mut r);
+            let m = self.steps.current();
+            m.factor.solve_in_place(&mut r);
             let y = &r;
+            let dz = &m.dropper_z;
             // Small system (Woodbury): μ for the slack droppers, then λ for the contact.
             let ns = slack.len();
             let solve_small = |with_contact: bool| -> Option<Vec<f64>> {
@@ -631,7 +652,7 @@ impl Catenary {
                 for (p, &i) in slack.iter().enumerate() {
                     let k = self.mesh.droppers[i].stiffness;
                     for (s, &j) in slack.iter().enumerate() {
-                        a[p * m + s] = dot4_local(&self.dropper_u[i], &self.dropper_z[j]);
+                        a[p * m + s] = dot4_local(&self.dropper_u[i], &dz[j]);
                     }
                     a[p * m + p] -= 1.0 / (c * k);
                     b[p] = dot4(&self.dropper_u[i], y);
@@ -641,7 +662,7 @@ impl Catenary {
                 }
                 if let (true, Some((free, flex, _)), Some(nv)) = (with_contact, head, &nv) {
                     for (s, &j) in slack.iter().enumerate() {
-                        a[ns * m + s] = -dot4_local(nv, &self.dropper_z[j]);
+                        a[ns * m + s] = -dot4_local(nv, &dz[j]);
                     }
                     a[ns * m + ns] = c * ntzn + flex;
                     b[ns] = free - dot4(nv, &self.q1) - dot4(nv, y);
@@ -668,12 +689,13 @@ impl Catenary {
             for (q1, y) in self.q1.iter_mut().zip(y.iter()) {
                 *q1 += y;
             }
+            let m = self.steps.current();
             for (p, &j) in slack.iter().enumerate() {
-                self.dropper_z[j].add_scaled_to(-sol[p], &mut self.q1);
+                m.dropper_z[j].add_scaled_to(-sol[p], &mut self.q1);
             }
             if in_contact {
                 for &(k, w) in &cols {
-                    self.columns[k].1.add_scaled_to(c * w * lambda, &mut self.q1);
+                    m.columns[k].1.add_scaled_to(c * w * lambda, &mut self.q1);
                 }
             }
             // Linearised wires: the update is exact unless a dropper changed state.
@@ -686,10 +708,7 @@ impl Catenary {
         self.r = r;
         result?;
         // Finish: velocities and accelerations at n+1.
-        for ((((q1, q), v), a), ah) in self.q1.iter().zip(&self.q).zip(&mut self.v).zip(&mut self.a).zip(&mut self.ah) {
-            (*ah, *v, *a) = update.end_of_step(*q1, *q, *v, *a, *ah);
-        }
-        std::mem::swap(&mut self.q, &mut self.q1);
+        self.motion.advance(h, &mut self.q1);
         self.t += h;
         let force = match *load {
             ContactLoad::None => 0.0,
@@ -697,7 +716,7 @@ impl Catenary {
             ContactLoad::Head { .. } => lambda,
         };
         self.last_contact = x.map(|x| (x, force));
-        let wire_z = nv.map_or(0.0, |nv| dot4(&nv, &self.q));
+        let wire_z = nv.map_or(0.0, |nv| dot4(&nv, self.motion.q()));
         let in_contact = match *load {
             ContactLoad::Head { .. } => in_contact,
             _ => force != 0.0,
@@ -705,42 +724,36 @@ impl Catenary {
         Ok(StepOutcome { force, wire_z, in_contact, iterations })
     }
 
-    /// The dynamic state as a flat list (FMI get/set state): time, last contact
-    /// (flag, position, force), coordinates, velocities, accelerations,
-    /// pseudo-accelerations.
-    pub fn state(&self) -> Vec<f64> {
-        let mut s = Vec::with_capacity(4 + 4 * self.q.len());
-        let (flag, x, f) = self.last_contact.map_or((0.0, 0.0, 0.0), |(x, f)| (1.0, x, f));
-        s.extend([self.t, flag, x, f]);
-        s.extend(&self.q);
-        s.extend(&self.v);
-        s.extend(&self.a);
-        s.extend(&self.ah);
-        s
+    /// Writes the dynamic state (FMI get/set state): time, last contact (position
+    /// and force), and the integrator's state. The step size is an option, set again
+    /// by whoever steps (the FMU before every step).
+    pub fn write(&self, w: &mut StateWriter) {
+        w.f64(self.t);
+        w.bool(self.last_contact.is_some());
+        let (x, f) = self.last_contact.unwrap_or((0.0, 0.0));
+        w.f64s(&[x, f]);
+        self.motion.write(w);
     }
 
-    /// Restores what [`Catenary::state`] gave.
-    pub fn set_state(&mut self, s: &[f64]) -> Result<(), CatenaryError> {
-        let n = self.q.len();
-        if s.len() != 4 + 4 * n {
-            return Err(CatenaryError::State(format!("catenary state has {} values, expected {}", s.len(), 4 + 4 * n)));
-        }
-        self.t = s[0];
-        self.last_contact = (s[1] != 0.0).then_some((s[2], s[3]));
-        self.q.copy_from_slice(&s[4..4 + n]);
-        self.v.copy_from_slice(&s[4 + n..4 + 2 * n]);
-        self.a.copy_from_slice(&s[4 + 2 * n..4 + 3 * n]);
-        self.ah.copy_from_slice(&s[4 + 3 * n..4 + 4 * n]);
+    /// Restores what [`Catenary::write`] wrote; on an error nothing changes.
+    pub fn read(&mut self, r: &mut StateReader) -> Result<(), CatenaryError> {
+        let state = |e: String| CatenaryError::State(format!("catenary state: {e}"));
+        let t = r.f64().map_err(state)?;
+        let in_contact = r.bool().map_err(state)?;
+        let mut contact = [0.0; 2];
+        r.f64s_into(&mut contact).map_err(state)?;
+        let mut motion = self.motion.clone();
+        motion.read(r).map_err(state)?;
+        self.t = t;
+        self.last_contact = in_contact.then_some((contact[0], contact[1]));
+        self.motion = motion;
         Ok(())
     }
 
     /// Back to the static state at t = 0.
     pub fn reset(&mut self) {
         self.t = 0.0;
-        self.q.copy_from_slice(&self.statics.q);
-        self.v.iter_mut().for_each(|v| *v = 0.0);
-        self.a.iter_mut().for_each(|v| *v = 0.0);
-        self.ah.iter_mut().for_each(|v| *v = 0.0);
+        self.motion.rest_at(&self.statics.q);
         self.last_contact = None;
     }
 
@@ -748,8 +761,7 @@ impl Catenary {
     /// that the equations of motion give for them without contact,
     /// `M a = f_ext − C v − f_int`.
     pub fn set_motion(&mut self, q: &[f64], v: &[f64]) -> Result<(), CatenaryError> {
-        self.q.copy_from_slice(q);
-        self.v.copy_from_slice(v);
+        self.motion.set_position(q, v);
         self.last_contact = None;
         let n = q.len();
         let (ra, rb) = self.mesh.rayleigh;
@@ -762,8 +774,60 @@ impl Catenary {
             r[i] = if self.mesh.fixed[i] { 0.0 } else { r[i] - f[i] };
         }
         BandCholesky::new(&self.mass).map_err(CatenaryError::Invalid)?.solve_in_place(&mut r);
-        self.a.copy_from_slice(&r);
-        self.ah.copy_from_slice(&r);
+        self.motion.set_acceleration(&r);
         Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::catenary::design::en50318_2018_simple_catenary;
+
+    /// A pan-head running over two spans with steps alternating between 1 ms, 1.5 ms
+    /// and 0.5 ms: each size is factorised once (coming back to it finds the same
+    /// factor), and a catenary restored from the state halfway, whose cache holds
+    /// only its construction step, continues bit-identically.
+    #[test]
+    fn alternating_steps_reuse_their_factorisation() {
+        let mut d = en50318_2018_simple_catenary();
+        d.spans = 2;
+        d.evaluated_spans = 0..2;
+        let options = Options { step: 1e-3, nonlinear: false, ..Options::default() };
+        let mut a = Catenary::new(&d, options).unwrap();
+        let mut b = Catenary::new(&d, options).unwrap();
+        let head = a.contact_wire_height(30.0).unwrap() + 120.0 / 5e4;
+        let load = |x: f64| ContactLoad::Head { x, head_free: head, head_compliance: 1e-4, formulation: Formulation::Elastic, stiffness: 5e4 };
+        let steps = [1e-3, 1.5e-3, 5e-4, 1.5e-3];
+        let mut seen: Vec<(f64, *const BandCholesky)> = Vec::new();
+        let (mut x, mut saved, mut after) = (30.0, Vec::new(), Vec::new());
+        for k in 0..60 {
+            let h = steps[k % steps.len()];
+            a.set_step(h).unwrap();
+            let factor = Arc::as_ptr(&a.steps.current().factor);
+            match seen.iter().find(|(s, _)| *s == h) {
+                Some(&(_, f)) => assert_eq!(f, factor, "step {h} was factorised again"),
+                None => seen.push((h, factor)),
+            }
+            x += 80.0 * h;
+            let force = a.step(&load(x)).unwrap().force;
+            if k == 29 {
+                let mut w = StateWriter::new();
+                a.write(&mut w);
+                saved = w.into_inner();
+            } else if k > 29 {
+                after.push((force, a.coordinates().to_vec()));
+            }
+        }
+        assert_eq!((seen.len(), a.steps.len()), (3, 3));
+        b.read(&mut StateReader::new(&saved)).unwrap();
+        let mut x = 30.0 + (0..30).map(|k| 80.0 * steps[k % steps.len()]).sum::<f64>();
+        for (k, (force, q)) in (30..60).zip(after) {
+            let h = steps[k % steps.len()];
+            b.set_step(h).unwrap();
+            x += 80.0 * h;
+            assert_eq!(b.step(&load(x)).unwrap().force, force, "step {k}");
+            assert_eq!(b.coordinates(), &q[..], "step {k}");
+        }
     }
 }
