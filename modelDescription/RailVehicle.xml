@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="RailVehicle" guid="{11da4513-0a72-eade-9a01-067b392ea837}" description="Full railway vehicle (carbody, bogies, wheelsets, suspensions from a vehicle file; Manchester benchmark vehicle 1 by default) on real wheel/rail profiles, in trajectory coordinates by the embedding technique (Shabana)" author="railfmu" version="0.1.0" generationTool="railfmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="RailVehicle" guid="{8b34fac3-00b8-4439-89bb-1a7f8e6b37b3}" description="Full railway vehicle (carbody, bogies, wheelsets, suspensions from a vehicle file; Manchester benchmark vehicle 1 by default) on real wheel/rail profiles, in trajectory coordinates by the embedding technique (Shabana)" author="railfmu" version="0.1.0" generationTool="railfmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="RailVehicle" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -949,75 +949,91 @@
       <Real declaredType="Acceleration" unit="m/s2"/>
     </ScalarVariable>
     <!-- index 213 -->
-    <ScalarVariable name="carbody.acc_y.front" valueReference="212" description="Lateral acceleration of the carbody floor (over the front bogie, at the centre, over the rear bogie) in the track frame" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="Acceleration" unit="m/s2"/>
+    <ScalarVariable name="joint[1].force" valueReference="212" description="Force in the vehicle file&apos;s joint (a traction rod), tension positive; formulation = augmented (zero where the vehicle has fewer joints)" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Force" unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 214 -->
-    <ScalarVariable name="carbody.acc_z.front" valueReference="213" description="Vertical acceleration of the carbody floor in the track frame" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="Acceleration" unit="m/s2"/>
+    <ScalarVariable name="joint[2].force" valueReference="213" description="Force in the vehicle file&apos;s joint (a traction rod), tension positive; formulation = augmented (zero where the vehicle has fewer joints)" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Force" unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 215 -->
-    <ScalarVariable name="carbody.acc_y.centre" valueReference="214" description="Lateral acceleration of the carbody floor (over the front bogie, at the centre, over the rear bogie) in the track frame" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="Acceleration" unit="m/s2"/>
+    <ScalarVariable name="joint[3].force" valueReference="214" description="Force in the vehicle file&apos;s joint (a traction rod), tension positive; formulation = augmented (zero where the vehicle has fewer joints)" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Force" unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 216 -->
-    <ScalarVariable name="carbody.acc_z.centre" valueReference="215" description="Vertical acceleration of the carbody floor in the track frame" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="Acceleration" unit="m/s2"/>
+    <ScalarVariable name="joint[4].force" valueReference="215" description="Force in the vehicle file&apos;s joint (a traction rod), tension positive; formulation = augmented (zero where the vehicle has fewer joints)" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Force" unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 217 -->
-    <ScalarVariable name="carbody.acc_y.rear" valueReference="216" description="Lateral acceleration of the carbody floor (over the front bogie, at the centre, over the rear bogie) in the track frame" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="carbody.acc_y.front" valueReference="216" description="Lateral acceleration of the carbody floor (over the front bogie, at the centre, over the rear bogie) in the track frame" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Acceleration" unit="m/s2"/>
     </ScalarVariable>
     <!-- index 218 -->
-    <ScalarVariable name="carbody.acc_z.rear" valueReference="217" description="Vertical acceleration of the carbody floor in the track frame" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="carbody.acc_z.front" valueReference="217" description="Vertical acceleration of the carbody floor in the track frame" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Acceleration" unit="m/s2"/>
     </ScalarVariable>
     <!-- index 219 -->
-    <ScalarVariable name="carbody.y" valueReference="218" description="Lateral displacement of the carbody&apos;s centre of gravity relative to the track" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="Length" unit="m" displayUnit="mm"/>
+    <ScalarVariable name="carbody.acc_y.centre" valueReference="218" description="Lateral acceleration of the carbody floor (over the front bogie, at the centre, over the rear bogie) in the track frame" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Acceleration" unit="m/s2"/>
     </ScalarVariable>
     <!-- index 220 -->
-    <ScalarVariable name="carbody.z" valueReference="219" description="Vertical displacement of the carbody&apos;s centre of gravity from its static position" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="Length" unit="m" displayUnit="mm"/>
+    <ScalarVariable name="carbody.acc_z.centre" valueReference="219" description="Vertical acceleration of the carbody floor in the track frame" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Acceleration" unit="m/s2"/>
     </ScalarVariable>
     <!-- index 221 -->
-    <ScalarVariable name="carbody.roll" valueReference="220" description="Roll of the carbody relative to the track" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="Angle" unit="rad"/>
+    <ScalarVariable name="carbody.acc_y.rear" valueReference="220" description="Lateral acceleration of the carbody floor (over the front bogie, at the centre, over the rear bogie) in the track frame" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Acceleration" unit="m/s2"/>
     </ScalarVariable>
     <!-- index 222 -->
-    <ScalarVariable name="carbody.pitch" valueReference="221" description="Pitch of the carbody relative to the track" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="Angle" unit="rad"/>
+    <ScalarVariable name="carbody.acc_z.rear" valueReference="221" description="Vertical acceleration of the carbody floor in the track frame" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Acceleration" unit="m/s2"/>
     </ScalarVariable>
     <!-- index 223 -->
-    <ScalarVariable name="carbody.yaw" valueReference="222" description="Yaw of the carbody relative to the track" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="Angle" unit="rad"/>
+    <ScalarVariable name="carbody.y" valueReference="222" description="Lateral displacement of the carbody&apos;s centre of gravity relative to the track" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Length" unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- index 224 -->
-    <ScalarVariable name="pantograph.base_z" valueReference="223" description="Vertical displacement of the pantograph base on the roof from its static position, track frame (for the PantographCatenary FMU)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="carbody.z" valueReference="223" description="Vertical displacement of the carbody&apos;s centre of gravity from its static position" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Length" unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- index 225 -->
-    <ScalarVariable name="pantograph.base_vz" valueReference="224" description="Vertical velocity of the pantograph base, track frame" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="Velocity" unit="m/s" displayUnit="km/h"/>
+    <ScalarVariable name="carbody.roll" valueReference="224" description="Roll of the carbody relative to the track" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Angle" unit="rad"/>
     </ScalarVariable>
     <!-- index 226 -->
-    <ScalarVariable name="vehicle.s" valueReference="225" description="Station of the vehicle&apos;s reference point along the track" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="Length" unit="m" displayUnit="mm"/>
+    <ScalarVariable name="carbody.pitch" valueReference="225" description="Pitch of the carbody relative to the track" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Angle" unit="rad"/>
     </ScalarVariable>
     <!-- index 227 -->
-    <ScalarVariable name="vehicle.speed" valueReference="226" description="Forward speed of the vehicle" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="Velocity" unit="m/s" displayUnit="km/h"/>
+    <ScalarVariable name="carbody.yaw" valueReference="226" description="Yaw of the carbody relative to the track" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Angle" unit="rad"/>
     </ScalarVariable>
     <!-- index 228 -->
-    <ScalarVariable name="vehicle.position.x" valueReference="227" description="Global position of the carbody&apos;s centre of gravity (origin at s = 0, x along the initial track direction, z up)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="pantograph.base_z" valueReference="227" description="Vertical displacement of the pantograph base on the roof from its static position, track frame (for the PantographCatenary FMU)" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Length" unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- index 229 -->
-    <ScalarVariable name="vehicle.position.y" valueReference="228" description="Global position of the carbody&apos;s centre of gravity (origin at s = 0, x along the initial track direction, z up)" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="Length" unit="m" displayUnit="mm"/>
+    <ScalarVariable name="pantograph.base_vz" valueReference="228" description="Vertical velocity of the pantograph base, track frame" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Velocity" unit="m/s" displayUnit="km/h"/>
     </ScalarVariable>
     <!-- index 230 -->
-    <ScalarVariable name="vehicle.position.z" valueReference="229" description="Global position of the carbody&apos;s centre of gravity (origin at s = 0, x along the initial track direction, z up)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="vehicle.s" valueReference="229" description="Station of the vehicle&apos;s reference point along the track" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Length" unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- index 231 -->
+    <ScalarVariable name="vehicle.speed" valueReference="230" description="Forward speed of the vehicle" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Velocity" unit="m/s" displayUnit="km/h"/>
+    </ScalarVariable>
+    <!-- index 232 -->
+    <ScalarVariable name="vehicle.position.x" valueReference="231" description="Global position of the carbody&apos;s centre of gravity (origin at s = 0, x along the initial track direction, z up)" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Length" unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- index 233 -->
+    <ScalarVariable name="vehicle.position.y" valueReference="232" description="Global position of the carbody&apos;s centre of gravity (origin at s = 0, x along the initial track direction, z up)" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Length" unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- index 234 -->
+    <ScalarVariable name="vehicle.position.z" valueReference="233" description="Global position of the carbody&apos;s centre of gravity (origin at s = 0, x along the initial track direction, z up)" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Length" unit="m" displayUnit="mm"/>
     </ScalarVariable>
   </ModelVariables>
@@ -1178,18 +1194,22 @@
       <Unknown index="216" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="217" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="218" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="219" dependencies="" dependenciesKind=""/>
-      <Unknown index="220" dependencies="" dependenciesKind=""/>
-      <Unknown index="221" dependencies="" dependenciesKind=""/>
-      <Unknown index="222" dependencies="" dependenciesKind=""/>
+      <Unknown index="219" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="220" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="221" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="222" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="223" dependencies="" dependenciesKind=""/>
       <Unknown index="224" dependencies="" dependenciesKind=""/>
-      <Unknown index="225" dependencies="1" dependenciesKind="dependent"/>
+      <Unknown index="225" dependencies="" dependenciesKind=""/>
       <Unknown index="226" dependencies="" dependenciesKind=""/>
-      <Unknown index="227" dependencies="1" dependenciesKind="dependent"/>
+      <Unknown index="227" dependencies="" dependenciesKind=""/>
       <Unknown index="228" dependencies="" dependenciesKind=""/>
-      <Unknown index="229" dependencies="" dependenciesKind=""/>
+      <Unknown index="229" dependencies="1" dependenciesKind="dependent"/>
       <Unknown index="230" dependencies="" dependenciesKind=""/>
+      <Unknown index="231" dependencies="1" dependenciesKind="dependent"/>
+      <Unknown index="232" dependencies="" dependenciesKind=""/>
+      <Unknown index="233" dependencies="" dependenciesKind=""/>
+      <Unknown index="234" dependencies="" dependenciesKind=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="52"/>
@@ -1371,6 +1391,10 @@
       <Unknown index="228"/>
       <Unknown index="229"/>
       <Unknown index="230"/>
+      <Unknown index="231"/>
+      <Unknown index="232"/>
+      <Unknown index="233"/>
+      <Unknown index="234"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

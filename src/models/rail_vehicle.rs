@@ -31,6 +31,8 @@ use std::sync::Arc;
 /// Wheelsets and bogies the FMU declares outputs for.
 pub const WHEELSETS: usize = 4;
 pub const BOGIES: usize = 2;
+/// Joints whose forces the FMU reports.
+pub const JOINTS: usize = 4;
 /// Relative tolerance when the master sets none.
 const DEFAULT_TOLERANCE: f64 = 1e-5;
 /// The vehicle file shipped in the resources.
@@ -119,6 +121,7 @@ struct Refs {
     prudhomme_margin: u32,
     yq_2m: u32,
     bogie_acc_y: [u32; BOGIES],
+    joint_force: [u32; JOINTS],
     carbody_acc_y: [u32; 3],
     carbody_acc_z: [u32; 3],
     carbody_y: u32,
@@ -249,6 +252,15 @@ fn declare() -> (Vec<Variable>, Refs) {
     r.prudhomme_margin = d.add(|vr| Variable::real(vr, "derailment.prudhomme_margin", 0.0).output().quantity(Q::Force).describe("Smallest margin of any wheelset to Prud'homme's limit").depends_on(&contact_inputs));
     for j in 0..BOGIES {
         r.bogie_acc_y[j] = d.add(|vr| Variable::real(vr, format!("bogie[{}].acc_y", j + 1), 0.0).output().quantity(Q::Acceleration).describe("Lateral acceleration of the bogie frame's centre of gravity in the track frame (the instability criterion)").depends_on(&all_inputs));
+    }
+    for k in 0..JOINTS {
+        r.joint_force[k] = d.add(|vr| {
+            Variable::real(vr, format!("joint[{}].force", k + 1), 0.0)
+                .output()
+                .quantity(Q::Force)
+                .describe("Force in the vehicle file's joint (a traction rod), tension positive; formulation = augmented (zero where the vehicle has fewer joints)")
+                .depends_on(&all_inputs)
+        });
     }
     for (k, place) in ["front", "centre", "rear"].into_iter().enumerate() {
         r.carbody_acc_y[k] = d.add(|vr| Variable::real(vr, format!("carbody.acc_y.{place}"), 0.0).output().quantity(Q::Acceleration).describe("Lateral acceleration of the carbody floor (over the front bogie, at the centre, over the rear bogie) in the track frame").depends_on(&all_inputs));
@@ -539,7 +551,17 @@ impl RailVehicle {
         let ellipse = first.centred_ellipse(normal).ok_or("no contact of the centred wheelset")?;
         let kalker = crate::creep::KalkerLinear::new(ellipse.0, ellipse.1, first.creep.shear_modulus, first.creep.poisson, 1.0);
         let leading = (0..vehicle.wheelsets.len()).max_by(|&a, &b| vehicle.bodies[vehicle.wheelsets[a].body].x.total_cmp(&vehicle.bodies[vehicle.wheelsets[b].body].x)).unwrap_or(0);
+        if vehicle.joints.len() > JOINTS {
+            return Err(format!("vehicle.file {}: {} joints, the RailVehicle FMU reports at most {JOINTS}", path.display(), vehicle.joints.len()));
+        }
         let augmented = match values.string(r.formulation).trim() {
+            "embedding" if !vehicle.joints.is_empty() => {
+                return Err(format!(
+                    "vehicle.file {}: the joint '{}' is a constraint that the embedding's trajectory coordinates cannot express: formulation = augmented",
+                    path.display(),
+                    vehicle.joints[0].name
+                ))
+            }
             "embedding" => None,
             "augmented" if free => return Err("formulation = augmented takes longitudinal = prescribed in this version".into()),
             "augmented" if vehicle.wheelsets.iter().any(|w| w.is_elastic()) => {
@@ -955,6 +977,9 @@ fn write_outputs(r: &Refs, d: &Derived, e: &Evaluation, inputs: &Inputs, means: 
     values.set_real(r.nadal_margin, nadal_margin);
     values.set_real(r.yq_2m, yq_max);
     values.set_real(r.prudhomme_margin, prud_margin);
+    for (k, f) in e.joints.iter().take(JOINTS).enumerate() {
+        values.set_real(r.joint_force[k], *f);
+    }
     let bogies: Vec<usize> = (0..v.bodies.len()).filter(|&b| v.bodies[b].role == Role::Bogie).collect();
     for (j, &b) in bogies.iter().take(BOGIES).enumerate() {
         values.set_real(r.bogie_acc_y[j], point_acceleration(e, v, b, &Vector3::zeros()).y);

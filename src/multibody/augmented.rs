@@ -9,7 +9,8 @@
 //! pᵀp = 1 is kept by the kinematic stabilisation ṗ += k (1 − pᵀp) p. The constraints:
 //! - the prescribed forward motion: each body's centre of gravity stays in the normal
 //!   plane of the track at its station s_i = S + x_i, u_x = x̂ᵀ A(s_i)ᵀ (R − R(s_i)) = 0,
-//!   with a reaction along the track's tangent;
+//!   with a reaction along the track's tangent, unless a joint holds the body (a
+//!   traction rod, [`super::joint`]): then the joint's constraint takes its row;
 //! - the constraint contact of each wheelset: its vertical displacement and roll
 //!   relative to the track frame, computed from (R, p), equal the contact geometry's
 //!   z(y_r) and φ(y_r); the reactions are the two normal forces along the contact
@@ -135,6 +136,10 @@ impl Augmented {
             motions.push(m);
         }
         let (wrenches, states) = v.applied(&motions, inputs);
+        let mut held = vec![None; nb];
+        for (j, joint) in v.joints.iter().enumerate() {
+            held[joint.b] = Some(j);
+        }
         // Unknowns: R̈, ω̇ of every body (6 each), the multiplier of each body's
         // prescribed station, the two normal forces of each wheelset.
         let n = 7 * nb + 2 * nw;
@@ -159,6 +164,9 @@ impl Augmented {
                 rhs[o + i] = w.force[i];
                 rhs[o + 3 + i] = w.moment[i] - gyro[i];
             }
+            if held[b].is_some() {
+                continue;
+            }
             // The prescribed station: ü_x = x̂ᵀ(AᵀR̈ − c_r) = −2α u̇_x − α² u_x, its reaction along t.
             let t = m.frame.rotation.column(0).into_owned();
             let (ux, uxd) = offsets[b];
@@ -167,6 +175,20 @@ impl Augmented {
                 k.add(row_s, o + i, t[i]);
             }
             rhs[row_s] = m.acc_bias.x - alpha * uxd - beta2 * ux;
+        }
+        // A joint in the row of the body it holds: C̈ + 2α Ċ + α² C = 0, its multiplier
+        // the force along the link (pushing the ends apart).
+        for (j, joint) in v.joints.iter().enumerate() {
+            let t = joint.terms(&motions[joint.a], &motions[joint.b]);
+            let (oa, ob, row) = (6 * joint.a, 6 * joint.b, 6 * nb + joint.b);
+            for i in 0..3 {
+                for (col, g) in [(oa + i, t.e[i]), (oa + 3 + i, t.moment_a[i]), (ob + i, -t.e[i]), (ob + 3 + i, -t.moment_b[i])] {
+                    k.add(col, row, -g);
+                    k.add(row, col, g);
+                }
+            }
+            rhs[row] = -t.bias - alpha * t.rate - beta2 * t.violation;
+            debug_assert_eq!(held[joint.b], Some(j));
         }
         for (kw, wr) in v.wheelsets.iter().enumerate() {
             let b = wr.body;
@@ -264,7 +286,9 @@ impl Augmented {
         }
         let last = dx.len() - 1;
         dx[last] = speed;
-        Ok(Evaluation { dx, q, qd, qdd, motions, elements: states, contacts })
+        // The multiplier pushes the ends apart: tension is its negative.
+        let joints = v.joints.iter().map(|j| -sol[6 * nb + j.b]).collect();
+        Ok(Evaluation { dx, q, qd, qdd, motions, elements: states, contacts, joints })
     }
 }
 
@@ -292,23 +316,66 @@ mod tests {
     use crate::track::{Layout, LayoutRow, Preprocessor, Track};
     use std::sync::Arc;
 
+    /// A traction rod between carbody and bogie frame, level with the frame's centre
+    /// of gravity, takes over the frame's prescribed station: on level track at speed
+    /// it carries nothing and leaves every acceleration as it was; on a constant grade
+    /// it holds the frame against its weight component along the track,
+    /// m_b g sin(atan 0.02) (the springs undeflected in the nominal configuration).
+    #[test]
+    fn a_traction_rod_takes_over_the_prescribed_station() {
+        let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("src/models/resources/RailVehicle/vehicles/manchester.json");
+        let file = VehicleFile::read(&path).unwrap();
+        let mut v = build(&file, path.parent().unwrap(), &Options::default()).unwrap();
+        let bogie = v.bodies.iter().position(|b| b.name == "bogie1").unwrap();
+        let carbody = v.bodies.iter().position(|b| b.name == "carbody").unwrap();
+        let (bx, bh, cx, ch) = (v.bodies[bogie].x, v.bodies[bogie].height, v.bodies[carbody].x, v.bodies[carbody].height);
+        let joint = crate::multibody::joint::Joint { name: "rod".into(), a: carbody, b: bogie, arm_a: Vector3::new(bx + 1.2 - cx, 0.0, bh - ch), arm_b: Vector3::zeros(), length: 1.2 };
+        let speed = 30.0;
+        let inputs = Inputs::rolling(speed, v.wheelsets.len());
+        for grade in [0.0, 0.02] {
+            let rows = vec![LayoutRow { s: 0.0, curvature: 0.0, superelevation: 0.0, grade }, LayoutRow { s: 3000.0, curvature: 0.0, superelevation: 0.0, grade }];
+            v.track = Track::Layout(Arc::new(Preprocessor::new(Layout::new(rows).unwrap(), 1.5, 3000.0, 0.5).unwrap()));
+            v.joints.clear();
+            let e = v.evaluate(&v.nominal_state(50.0, speed), &inputs).unwrap();
+            let xa = Augmented::state_of(&e, 50.0);
+            let plain = Augmented::default().evaluate(&v, &xa, &inputs).unwrap();
+            v.joints = vec![joint.clone()];
+            let held = Augmented::default().evaluate(&v, &xa, &inputs).unwrap();
+            let expected = v.bodies[bogie].mass * v.gravity * grade.atan().sin();
+            assert!((held.joints[0] - expected).abs() < 5e-3 * expected.max(1.0), "grade {grade}: rod force {} N vs {expected} N", held.joints[0]);
+            if grade == 0.0 {
+                for i in 0..plain.dx.len() {
+                    assert!((plain.dx[i] - held.dx[i]).abs() < 1e-6 * (1.0 + plain.dx[i].abs()), "entry {i}: {} vs {}", plain.dx[i], held.dx[i]);
+                }
+            }
+        }
+    }
+
     /// On the same state the two formulations give the same accelerations of every
     /// body and the same normal forces: a vehicle in a vertical curve, a cant ramp and
     /// a spiral, disturbed in every coordinate.
     #[test]
     fn augmented_accelerations_equal_the_embeddings() {
-        let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("src/models/resources/RailVehicle/vehicles/manchester.json");
-        let file = VehicleFile::read(&path).unwrap();
-        let mut v = build(&file, path.parent().unwrap(), &Options::default()).unwrap();
-        let rows = vec![
+        let ramp = vec![
             LayoutRow { s: 0.0, curvature: 0.0, superelevation: 0.0, grade: 0.0 },
             LayoutRow { s: 100.0, curvature: 0.0, superelevation: 0.0, grade: 0.0 },
             LayoutRow { s: 200.0, curvature: 1.0 / 600.0, superelevation: 0.12, grade: 0.02 },
             LayoutRow { s: 2000.0, curvature: 1.0 / 600.0, superelevation: 0.12, grade: 0.02 },
         ];
-        v.track = Track::Layout(Arc::new(Preprocessor::new(Layout::new(rows).unwrap(), 1.5, 2000.0, 0.5).unwrap()));
+        compare_formulations(ramp, 150.0);
+        // A constant grade from the track's origin, the vehicle near it.
+        let grade = vec![LayoutRow { s: 0.0, curvature: 0.0, superelevation: 0.0, grade: 0.02 }, LayoutRow { s: 3000.0, curvature: 0.0, superelevation: 0.0, grade: 0.02 }];
+        compare_formulations(grade, 20.0);
+    }
+
+    fn compare_formulations(rows: Vec<LayoutRow>, station: f64) {
+        let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("src/models/resources/RailVehicle/vehicles/manchester.json");
+        let file = VehicleFile::read(&path).unwrap();
+        let mut v = build(&file, path.parent().unwrap(), &Options::default()).unwrap();
+        let end = rows.last().unwrap().s;
+        v.track = Track::Layout(Arc::new(Preprocessor::new(Layout::new(rows).unwrap(), 1.5, end, 0.5).unwrap()));
         let speed = 30.0;
-        let mut x = v.nominal_state(150.0, speed);
+        let mut x = v.nominal_state(station, speed);
         let n = v.n_free();
         for k in 0..n {
             x[k] += 2e-4 * ((k as f64) * 1.7).sin();

@@ -28,6 +28,7 @@
 
 use super::body::{Body, Role};
 use super::element::{BumpStop, Element, Kind, RotationalSpring, SpringDamper};
+use super::joint::Joint;
 use super::vehicle::Attachment;
 use nalgebra::{Matrix3, Vector3};
 use serde::Deserialize;
@@ -59,6 +60,29 @@ pub struct VehicleFile {
     /// Running resistance of the vehicle (Davis), acting on one body.
     #[serde(default)]
     pub running_resistance: Option<ResistanceEntry>,
+    /// Joints: constraints that only the augmented formulation expresses.
+    #[serde(default)]
+    pub joints: Vec<JointEntry>,
+}
+
+#[derive(Clone, Copy, Debug, Deserialize, PartialEq, Eq)]
+#[serde(rename_all = "snake_case")]
+pub enum JointType {
+    /// A pinned link of fixed length between two points (a traction rod); it holds
+    /// the second body along the track in place of its prescribed station.
+    Distance,
+}
+
+#[derive(Clone, Debug, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct JointEntry {
+    pub name: String,
+    #[serde(rename = "type")]
+    pub kind: JointType,
+    /// [a, b]: the link holds b.
+    pub between: [String; 2],
+    /// The end on a and the end on b [x, y, z] [m].
+    pub at: [[f64; 3]; 2],
 }
 
 /// F = a + b·v + c·v² against the motion [N, N·s/m, N·s²/m²].
@@ -193,6 +217,7 @@ pub struct Topology {
     pub resistance: Option<(usize, [f64; 3])>,
     /// The body carrying each wheelset's motor, in the order of `wheelsets`.
     pub motors: Vec<Option<usize>>,
+    pub joints: Vec<Joint>,
 }
 
 /// A number from a JSON value that may be a number or an array of three.
@@ -287,6 +312,29 @@ impl VehicleFile {
                 if !(v.is_finite() && v >= 0.0) {
                     return Err(format!("running_resistance.{k} = {v}: must be finite and non-negative"));
                 }
+            }
+        }
+        if self.joints.len() > MAX_BODIES {
+            return Err(format!("joints: {} joints (at most {MAX_BODIES})", self.joints.len()));
+        }
+        for (i, j) in self.joints.iter().enumerate() {
+            let key = format!("joints[{i}] ({})", j.name);
+            let (a, b) = (self.index(&j.between[0]), self.index(&j.between[1]));
+            let (Some(a), Some(b)) = (a, b) else {
+                return Err(format!("{key}.between: no body named '{}'", if a.is_none() { &j.between[0] } else { &j.between[1] }));
+            };
+            if a == b {
+                return Err(format!("{key}.between: a joint joins two different bodies"));
+            }
+            if self.joints[..i].iter().any(|o| o.between[1] == j.between[1]) {
+                return Err(format!("{key}.between: '{}' is held by another joint already", j.between[1]));
+            }
+            if j.at.iter().flatten().any(|x| !x.is_finite()) {
+                return Err(format!("{key}.at: the end points must be finite"));
+            }
+            let length = (Vector3::from(j.at[0]) - Vector3::from(j.at[1])).norm();
+            if !(length > 1e-3 && length < 50.0) {
+                return Err(format!("{key}.at: a link of {length} m (1 mm to 50 m expected)"));
             }
         }
         if let Some(h) = self.floor_height {
@@ -420,7 +468,17 @@ impl VehicleFile {
         });
         let resistance = self.running_resistance.as_ref().map(|r| (self.index(&r.body).unwrap_or(0), [r.a, r.b, r.c]));
         let motors = wheelsets.iter().map(|&i| self.bodies[i].motor.as_ref().and_then(|m| self.index(m))).collect();
-        Ok(Topology { bodies, elements, wheelsets, pantograph, resistance, motors })
+        let joints = self
+            .joints
+            .iter()
+            .map(|j| {
+                let (a, b) = (self.index(&j.between[0]).unwrap_or(0), self.index(&j.between[1]).unwrap_or(0));
+                let arm = |k: usize, p: [f64; 3]| Vector3::from(p) - Vector3::new(bodies[k].x, 0.0, bodies[k].height);
+                let length = (Vector3::from(j.at[0]) - Vector3::from(j.at[1])).norm();
+                Joint { name: j.name.clone(), a, b, arm_a: arm(a, j.at[0]), arm_b: arm(b, j.at[1]), length }
+            })
+            .collect();
+        Ok(Topology { bodies, elements, wheelsets, pantograph, resistance, motors, joints })
     }
 }
 

@@ -8,6 +8,7 @@ pub mod criteria;
 pub use body::{Body, Coords, Motion, Role, Wrench};
 pub mod element;
 pub mod file;
+pub mod joint;
 pub mod modes;
 pub mod report;
 pub mod setup;

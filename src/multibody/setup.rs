@@ -109,6 +109,7 @@ pub fn build(file: &VehicleFile, base: &Path, options: &Options) -> Result<Vehic
         .collect::<Result<Vec<_>, String>>()?;
     let resistance = topology.resistance;
     let motors = topology.motors;
+    let joints = topology.joints;
     let mut vehicle = Vehicle::new(
         file.name.clone(),
         topology.bodies,
@@ -121,6 +122,7 @@ pub fn build(file: &VehicleFile, base: &Path, options: &Options) -> Result<Vehic
     vehicle.floor_height = file.floor_height.unwrap_or(1.2);
     vehicle.resistance = resistance;
     vehicle.motors = motors;
+    vehicle.joints = joints;
     super::statics::settle(&mut vehicle)?;
     Ok(vehicle)
 }

@@ -102,6 +102,10 @@ pub struct Vehicle {
     /// The body carrying each wheelset's traction motor, which takes the torque's
     /// reaction (None: no reaction in the vehicle).
     pub motors: Vec<Option<usize>>,
+    /// Joints, which only the augmented formulation expresses (the embedding's
+    /// prescribed stations hold their bodies instead: at rest on tangent track, where
+    /// the preloads are found, the same).
+    pub joints: Vec<super::joint::Joint>,
     free_longitudinal: bool,
     coordinates: Vec<[Coordinate; 6]>,
     /// The contact of each body, if it is a wheelset.
@@ -121,6 +125,9 @@ pub struct Evaluation {
     pub motions: Vec<Motion>,
     pub elements: Vec<ElementState>,
     pub contacts: Vec<ContactOutputs>,
+    /// The force in each joint, tension positive [N] (the augmented formulation's
+    /// multipliers; zero in the embedding).
+    pub joints: Vec<f64>,
 }
 
 impl Vehicle {
@@ -157,6 +164,7 @@ impl Vehicle {
             floor_height: 1.2,
             resistance: None,
             motors: vec![],
+            joints: vec![],
             free_longitudinal: false,
             coordinates,
             contact_of,
@@ -344,7 +352,7 @@ impl Vehicle {
             }
         }
         dx[2 * n] = if free_s { 0.0 } else { inputs.speed };
-        Ok(Evaluation { dx, q, qd, qdd, motions, elements: states, contacts })
+        Ok(Evaluation { dx, q, qd, qdd, motions, elements: states, contacts, joints: vec![0.0; self.joints.len()] })
     }
 
     /// The wrenches on every body from gravity, the force elements, the pantograph, the

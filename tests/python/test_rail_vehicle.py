@@ -362,6 +362,45 @@ def test_free_forward_motion_follows_newton(make, vehicle, tmp_path, torque, gra
     assert accel == pytest.approx(expected, rel=0.005, abs=1e-4), f"{accel:.5f} vs {expected:.5f} m/s²"
 
 
+def test_traction_rods_hold_the_bogies_on_a_grade(make, vehicle, tmp_path):
+    """Traction rods (distance joints) from the carbody to each bogie frame, level
+    with the frame's centre of gravity: with formulation = augmented the frames lose
+    their prescribed stations to the rods. Put on a 2 % grade, each rod at once pulls
+    its frame up the slope with the frame's weight component along the track,
+    m_b·g·sin(atan 0.02) (the springs are still undeflected; 1 %). The rods act 1.2 m
+    below the carbody's centre of gravity and pitch it, which hands part of the load
+    to the stiff axlebox springs over the next second (the split is statically
+    indeterminate), so only the first instant has a closed form. On level track the
+    rods carry nothing. The embedding, whose coordinates cannot express the rods,
+    refuses the vehicle with a message."""
+    modified = dict(vehicle)
+    bogies = [b for b in vehicle["bodies"] if b["role"] == "bogie"]
+    modified["joints"] = [
+        {"name": f"traction rod {b['name']}", "type": "distance", "between": ["carbody", b["name"]], "at": [[b["x"] + 1.2, 0.0, b["height"]], [b["x"], 0.0, b["height"]]]}
+        for b in bogies
+    ]
+    path = tmp_path / "rods.json"
+    path.write_text(json.dumps(modified))
+    grade = 0.02
+    layout = tmp_path / "grade.csv"
+    layout.write_text(f"s,curvature,superelevation,grade\n0,0,0,{grade}\n3000,0,0,{grade}\n")
+    start = {"vehicle.file": str(path), "track.file": str(layout), "speed": 20.0}
+    names = ["joint[1].force", "joint[2].force", "joint[3].force"]
+    forces = make("augmented").init({**start, "formulation": "augmented"}).run(1e-3, 1e-3, names)[0]
+    expected = [b["mass"] * G * math.sin(math.atan(grade)) for b in bogies]
+    np.testing.assert_allclose(forces[:2], expected, rtol=0.01)
+    assert forces[2] == 0.0
+    level = make("level").init({"vehicle.file": str(path), "speed": 20.0, "formulation": "augmented"}).run(0.5, 1e-3, names)
+    assert np.abs(level).max() < 1.0
+    e = make("embedding")
+    e.instantiate()
+    e.fmu.setupExperiment(startTime=0.0)
+    e.set(start)
+    e.fmu.enterInitializationMode()
+    assert e.dll.fmi2ExitInitializationMode(e.fmu.component) == FMI_ERROR
+    assert any("formulation = augmented" in r.message for r in e.log()), [r.message for r in e.log()]
+
+
 @pytest.mark.parametrize("track", [{}, {"track.file": "curve_R1200.csv", "init.s": 60.0, "speed": 40.0}], ids=["tangent", "curve_R1200.csv"])
 def test_augmented_reproduces_the_embedding(make, track):
     """The augmented formulation (absolute coordinates and Euler parameters, the
