@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="RailVehicle" guid="{8b34fac3-00b8-4439-89bb-1a7f8e6b37b3}" description="Full railway vehicle (carbody, bogies, wheelsets, suspensions from a vehicle file; Manchester benchmark vehicle 1 by default) on real wheel/rail profiles, in trajectory coordinates by the embedding technique (Shabana)" author="railfmu" version="0.1.0" generationTool="railfmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="RailVehicle" guid="{a75a8aa4-7eba-eb2d-d6c1-49b5725a214c}" description="Full railway vehicle (carbody, bogies, wheelsets, suspensions from a vehicle file; Manchester benchmark vehicle 1 by default) on real wheel/rail profiles, in trajectory coordinates by the embedding technique (Shabana)" author="railfmu" version="0.1.0" generationTool="railfmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="RailVehicle" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -261,7 +261,7 @@
       <Real declaredType="Ratio" unit="1" min="0" max="1" start="0.05"/>
     </ScalarVariable>
     <!-- index 41 -->
-    <ScalarVariable name="contact.formulation" valueReference="40" description="Wheel/rail contact of real profiles: CCF (constraint: the contact table over y, z and roll of each wheelset fixed by it), ECF (elastic: z and roll free, Hertz penetration of every contact point with Hunt-Crossley damping, separation allowed; the ECF table over y and roll, the online search beyond it) or ECF-online (elastic, always the online search); formulation = embedding" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="contact.formulation" valueReference="40" description="Wheel/rail contact of real profiles: CCF (constraint: the contact table over y, z and roll of each wheelset fixed by it), ECF (elastic: z and roll free, Hertz penetration of every contact point with Hunt-Crossley damping, separation allowed; the ECF table over y and roll, the online search beyond it) or ECF-online (elastic, always the online search)" causality="parameter" variability="fixed" initial="exact">
       <String start="CCF"/>
     </ScalarVariable>
     <!-- index 42 -->

@@ -185,7 +185,7 @@ fn declare() -> (Vec<Variable>, Refs) {
     r.flange_back = d.add(|vr| par("wheelset.flange_back", -1.0, Q::Length, "Distance between the flange backs; -1 takes the vehicle file's")(vr).min(-1.0).max(2.0));
     r.wheel_radius = d.add(|vr| par("wheel.radius", -1.0, Q::Length, "Nominal rolling radius; -1 takes the vehicle file's")(vr).min(-1.0).max(1.5));
     r.conicity = d.add(|vr| par("wheel.conicity", 0.05, Q::Ratio, "Conicity of conical wheels (wheel.profile = conical)")(vr).min(0.0).max(1.0));
-    r.contact_formulation = d.add(text("contact.formulation", "CCF", "Wheel/rail contact of real profiles: CCF (constraint: the contact table over y, z and roll of each wheelset fixed by it), ECF (elastic: z and roll free, Hertz penetration of every contact point with Hunt-Crossley damping, separation allowed; the ECF table over y and roll, the online search beyond it) or ECF-online (elastic, always the online search); formulation = embedding"));
+    r.contact_formulation = d.add(text("contact.formulation", "CCF", "Wheel/rail contact of real profiles: CCF (constraint: the contact table over y, z and roll of each wheelset fixed by it), ECF (elastic: z and roll free, Hertz penetration of every contact point with Hunt-Crossley damping, separation allowed; the ECF table over y and roll, the online search beyond it) or ECF-online (elastic, always the online search)"));
     r.creep_law = d.add(text("creep.law", "polach", "Creep force law: linear (Kalker), she (Shen-Hedrick-Elkins), polach, fastsim"));
     r.mu = d.add(|vr| par("friction.mu", 0.36, Q::Ratio, "Coefficient of friction")(vr).min(0.0).max(2.0));
     r.young = d.add(|vr| par("material.E", 2.1e11, Q::Pressure, "Young's modulus of wheel and rail steel")(vr).min(1e9).max(1e13));
@@ -564,9 +564,6 @@ impl RailVehicle {
             }
             "embedding" => None,
             "augmented" if free => return Err("formulation = augmented takes longitudinal = prescribed in this version".into()),
-            "augmented" if vehicle.wheelsets.iter().any(|w| w.is_elastic()) => {
-                return Err("formulation = augmented takes contact.formulation = CCF in this version (its contact is a constraint)".into())
-            }
             "augmented" => Some(Augmented::default()),
             other => return Err(format!("formulation: '{other}' is neither 'embedding' nor 'augmented'")),
         };

@@ -14,7 +14,8 @@
 //! - the constraint contact of each wheelset: its vertical displacement and roll
 //!   relative to the track frame, computed from (R, p), equal the contact geometry's
 //!   z(y_r) and φ(y_r); the reactions are the two normal forces along the contact
-//!   normals, as in the embedding.
+//!   normals, as in the embedding; an elastic contact (ECF) is a force of the
+//!   wheelset's own motion instead, as in the embedding.
 //!
 //! The constraints enter at the acceleration level with Baumgarte's stabilisation,
 //! C̈ + 2α Ċ + α² C = 0 (index reduction), and the saddle-point system of all bodies'
@@ -135,7 +136,18 @@ impl Augmented {
             offsets[b] = (u.x, ud.x);
             motions.push(m);
         }
-        let (wrenches, states) = v.applied(&motions, inputs);
+        let (mut wrenches, states) = v.applied(&motions, inputs);
+        // The elastic contacts are forces of the wheelsets' own motion (their rows of
+        // normal forces stay empty); the constraint contacts are solved below.
+        let mut contacts = vec![ContactOutputs::default(); nw];
+        for (kw, wr) in v.wheelsets.iter().enumerate().filter(|(_, w)| w.is_elastic()) {
+            let b = wr.body;
+            let offset = inputs.rails.get(kw).copied().unwrap_or_default();
+            let (w, out) = wr.elastic(&motions[b], &q[b], &qd[b], &offset).ok_or("no elastic contact")?;
+            wrenches[b].force += w.force;
+            wrenches[b].moment += w.moment;
+            contacts[kw] = out;
+        }
         let mut held = vec![None; nb];
         for (j, joint) in v.joints.iter().enumerate() {
             held[joint.b] = Some(j);
@@ -145,7 +157,7 @@ impl Augmented {
         let n = 7 * nb + 2 * nw;
         let mut k = Assembly::new(n);
         let mut rhs = vec![0.0; n];
-        let mut constraints = vec![None; nw];
+        let mut constraints = Vec::with_capacity(nw);
         let mut patches = Vec::with_capacity(nw);
         let (alpha, beta2) = (2.0 * BAUMGARTE, BAUMGARTE * BAUMGARTE);
         for (b, body) in v.bodies.iter().enumerate() {
@@ -194,6 +206,15 @@ impl Augmented {
             let b = wr.body;
             let m = &motions[b];
             let o = 6 * b;
+            if wr.is_elastic() {
+                // No constraint: its multipliers are zero.
+                let row = 7 * nb + 2 * kw;
+                k.add(row, row, 1.0);
+                k.add(row + 1, row + 1, 1.0);
+                constraints.push(None);
+                patches.push(None);
+                continue;
+            }
             let offset = inputs.rails.get(kw).copied().unwrap_or_default();
             let c = wr
                 .constraint(q[b][Y], qd[b][Y], q[b][S], qd[b][S], &offset)
@@ -224,8 +245,8 @@ impl Augmented {
             rhs[row_r] = (hinv.row(0) * m.alpha_bias)[0] - c.roll_per_y * m.acc_bias.y + c.roll_bias
                 - alpha * (qd[b][ROLL] - c.roll_rate)
                 - beta2 * (q[b][ROLL] - c.roll);
-            constraints[kw] = Some(c);
-            patches.push(p);
+            constraints.push(Some(c));
+            patches.push(Some(p));
         }
         let lu = k.build().lu_reusing(&mut self.pattern.borrow_mut())?;
         let solve = |r: &[f64]| {
@@ -237,14 +258,13 @@ impl Augmented {
         // Each wheelset's normal forces and creep law to their fixed point; the creep
         // forces load only their own wheelset's equations.
         let mut creep_rhs = rhs.clone();
-        let mut contacts = vec![ContactOutputs::default(); nw];
         for (kw, wr) in v.wheelsets.iter().enumerate() {
-            let c = constraints[kw].as_ref().expect("set above");
+            let (Some(c), Some(patch)) = (constraints[kw].as_ref(), patches[kw].as_mut()) else { continue };
             let o = 6 * wr.body;
             let (row_z, row_r) = (7 * nb + 2 * kw, 7 * nb + 2 * kw + 1);
             let mut last = [Wrench::default(); 2];
             contacts[kw] = wr
-                .fixed_point(c, &mut patches[kw], [base[row_z], base[row_r]], |w| {
+                .fixed_point(c, patch, [base[row_z], base[row_r]], |w| {
                     let mut r = rhs.clone();
                     for (i, wk) in w.iter().enumerate() {
                         for j in 0..3 {
@@ -362,23 +382,27 @@ mod tests {
             LayoutRow { s: 200.0, curvature: 1.0 / 600.0, superelevation: 0.12, grade: 0.02 },
             LayoutRow { s: 2000.0, curvature: 1.0 / 600.0, superelevation: 0.12, grade: 0.02 },
         ];
-        compare_formulations(ramp, 150.0);
+        compare_formulations(ramp.clone(), 150.0, "CCF");
+        // The elastic contact (the online search: no table to build).
+        compare_formulations(ramp, 150.0, "ECF-online");
         // A constant grade from the track's origin, the vehicle near it.
         let grade = vec![LayoutRow { s: 0.0, curvature: 0.0, superelevation: 0.0, grade: 0.02 }, LayoutRow { s: 3000.0, curvature: 0.0, superelevation: 0.0, grade: 0.02 }];
-        compare_formulations(grade, 20.0);
+        compare_formulations(grade, 20.0, "CCF");
     }
 
-    fn compare_formulations(rows: Vec<LayoutRow>, station: f64) {
+    fn compare_formulations(rows: Vec<LayoutRow>, station: f64, contact: &str) {
         let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("src/models/resources/RailVehicle/vehicles/manchester.json");
         let file = VehicleFile::read(&path).unwrap();
-        let mut v = build(&file, path.parent().unwrap(), &Options::default()).unwrap();
+        let mut v = build(&file, path.parent().unwrap(), &Options { formulation: contact.into(), ..Options::default() }).unwrap();
         let end = rows.last().unwrap().s;
         v.track = Track::Layout(Arc::new(Preprocessor::new(Layout::new(rows).unwrap(), 1.5, end, 0.5).unwrap()));
         let speed = 30.0;
         let mut x = v.nominal_state(station, speed);
         let n = v.n_free();
+        // Elastic wheelsets sink 0.1 mm under their loads: disturbed less, they stay on.
+        let size = if contact == "CCF" { 2e-4 } else { 2e-5 };
         for k in 0..n {
-            x[k] += 2e-4 * ((k as f64) * 1.7).sin();
+            x[k] += size * ((k as f64) * 1.7).sin();
             x[n + k] += 1e-2 * ((k as f64) * 2.3).cos();
         }
         let inputs = Inputs::rolling(speed, v.wheelsets.len());
@@ -386,18 +410,22 @@ mod tests {
         let xa = Augmented::state_of(&e, x[2 * n]);
         let aug = Augmented::default();
         let ea = aug.evaluate(&v, &xa, &inputs).unwrap();
+        // The Hertz springs (8e8 N/m) turn the rounding of the coordinates' round trip
+        // through the absolute ones into 1e-6 of the accelerations.
+        let tol = if contact == "CCF" { 1e-6 } else { 1e-5 };
         for (b, body) in v.bodies.iter().enumerate() {
             let (acc, alpha) = body.accelerations(&e.motions[b], &e.qdd[b]);
             let o = PER_BODY * b;
             let acc_a = Vector3::new(ea.dx[o + 7], ea.dx[o + 8], ea.dx[o + 9]);
             let alpha_a = Vector3::new(ea.dx[o + 10], ea.dx[o + 11], ea.dx[o + 12]);
-            assert!((acc - acc_a).norm() < 1e-6 * (1.0 + acc.norm()), "{}: R̈ {acc} vs {acc_a}", body.name);
-            assert!((alpha - alpha_a).norm() < 1e-6 * (1.0 + alpha.norm()), "{}: ω̇ {alpha} vs {alpha_a}", body.name);
+            assert!((acc - acc_a).norm() < tol * (1.0 + acc.norm()), "{}: R̈ {acc} vs {acc_a}", body.name);
+            assert!((alpha - alpha_a).norm() < tol * (1.0 + alpha.norm()), "{}: ω̇ {alpha} vs {alpha_a}", body.name);
             assert!((e.q[b] - ea.q[b]).norm() < 1e-9, "{}: coordinates {} vs {}", body.name, e.q[b], ea.q[b]);
         }
         for (c, ca) in e.contacts.iter().zip(&ea.contacts) {
-            assert!((c.left.normal - ca.left.normal).abs() < 1e-6 * c.left.normal, "{} vs {}", c.left.normal, ca.left.normal);
-            assert!((c.right.normal - ca.right.normal).abs() < 1e-6 * c.right.normal);
+            assert!((c.left.normal - ca.left.normal).abs() <= tol * c.left.normal, "{contact}: {} vs {}", c.left.normal, ca.left.normal);
+            assert!((c.right.normal - ca.right.normal).abs() <= tol * c.right.normal, "{contact}: {} vs {}", c.right.normal, ca.right.normal);
         }
+        assert!(e.contacts.iter().all(|c| c.left.normal > 0.0 && c.right.normal > 0.0), "{contact}: a wheel off its rail");
     }
 }

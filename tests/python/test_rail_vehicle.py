@@ -95,7 +95,8 @@ def test_elastic_contact_carries_the_static_loads(make, vehicle, formulation):
 def test_elastic_contact_curves_as_the_constraint_contact(make):
     """Steady curving (R = 1200 m, 150 mm cant, 40 m/s) with the elastic contact on the
     ECF table gives the constraint contact's response: the leading wheelset's lateral
-    displacement and track shift force within 1 %, every wheel load within 0.5 %."""
+    displacement and track shift force within 1 %, every wheel load within 0.5 %; and
+    the augmented formulation with the elastic contact the embedding's (0.1 %)."""
     start = {"speed": 40.0, "track.radius": 1200.0, "track.superelevation": 0.15}
     names = ["wheelset[1].y", "wheelset[1].sumY", *(f"{w}.Q" for w in WHEELS)]
     ccf = make("ccf").init(start).run(1.0, 1e-3, names)[-1]
@@ -103,6 +104,9 @@ def test_elastic_contact_curves_as_the_constraint_contact(make):
     assert ecf[0] == pytest.approx(ccf[0], rel=0.01), f"y1 {ecf[0] * 1e3:.3f} vs {ccf[0] * 1e3:.3f} mm"
     assert ecf[1] == pytest.approx(ccf[1], rel=0.01), f"ΣY1 {ecf[1]:.0f} vs {ccf[1]:.0f} N"
     np.testing.assert_allclose(ecf[2:], ccf[2:], rtol=5e-3)
+    # The augmented formulation with the elastic contact: the same state.
+    aug = make("ecf augmented").init({**start, "contact.formulation": "ECF", "formulation": "augmented"}).run(1.0, 1e-3, names)[-1]
+    np.testing.assert_allclose(aug, ecf, rtol=1e-3)
 
 
 @pytest.mark.parametrize("motor", [True, False], ids=["motor on the bogie", "no reaction"])
