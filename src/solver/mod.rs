@@ -5,9 +5,11 @@
 //! a fixed-step integrator derives from its step size.
 
 mod generalized_alpha;
+mod lu;
 mod step_cache;
 mod tr_bdf2;
 
+pub use lu::Lu;
 pub use generalized_alpha::{GeneralizedAlpha, Motion, Update};
 pub use step_cache::StepCache;
 pub use tr_bdf2::{Settings, Statistics, StepFailure, TrBdf2};
