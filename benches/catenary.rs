@@ -46,7 +46,7 @@ fn run(step: f64, element: Option<f64>, nonlinear: bool, speed: f64) -> f64 {
         design.element_length = e;
     }
     if let Some(p) = std::env::var("CATENARY_PRESAG").ok().and_then(|v| v.parse().ok()) {
-        design.presag = p;
+        design.set_presag(p);
     }
     let pan_design = preset.pantograph();
     let t0 = Instant::now();
@@ -62,7 +62,7 @@ fn run(step: f64, element: Option<f64>, nonlinear: bool, speed: f64) -> f64 {
     let mut stats = ContactStatistics::new(step, design.evaluation_section()).unwrap();
     let supports_in_section: Vec<usize> = {
         let (a, b) = design.evaluation_section();
-        design.supports().iter().enumerate().filter(|(_, &x)| x >= a && x <= b).map(|(i, _)| i).collect()
+        design.support_positions().iter().enumerate().filter(|(_, &x)| x >= a && x <= b).map(|(i, _)| i).collect()
     };
     let t1 = Instant::now();
     let c1 = cpu_s();

@@ -221,17 +221,31 @@ pub fn dr_function(pair: &WheelRailPair, half: f64, step: f64) -> Result<DrFunct
     DrFunction::from_samples(&y, &dr).map_err(|e| e.to_string())
 }
 
-/// `railfmu catenary`: the static state of a catenary preset (form finding), one CSV
-/// row per dropper: position, span, unstretched length, static force, and the
-/// heights of both wires at it; a comment line first with the line's totals.
+/// `railfmu catenary [FILE]`: the static state of a line (form finding) from a line
+/// file or a preset, one CSV row per dropper: position, span, unstretched length,
+/// static force, and the heights of both wires at it; comment lines first with the
+/// line's totals and its supports (position, encumbrance, stagger, support forces).
+/// With `--elasticity` the CSV is instead the elasticity curve of one span (static
+/// uplift per 100 N at 0.5 m intervals), with its range and non-uniformity factor.
 pub fn catenary(args: &[String]) -> Result<String, String> {
-    use crate::catenary::design::{Preset, GRAVITY};
+    use crate::catenary::design::{CatenaryDesign, Preset, GRAVITY};
     use crate::catenary::dynamics::{Catenary, Options};
+    use crate::catenary::elasticity;
     use crate::catenary::mesh::{dof, Z};
-    let preset = Preset::from_name(value(args, "--preset").unwrap_or("EN50318-2002"))?;
-    let mut design = preset.catenary();
+    // The line file: the first argument that is neither a flag nor a flag's value.
+    let flags_with_value = ["--preset", "--presag", "--element-length", "--spans", "--span"];
+    let file = args
+        .iter()
+        .enumerate()
+        .find(|(i, a)| !a.starts_with("--") && (*i == 0 || !flags_with_value.contains(&args[i - 1].as_str())))
+        .map(|(_, a)| a);
+    let mut design = match (file, value(args, "--preset")) {
+        (Some(_), Some(_)) => return Err("give a line file or --preset, not both".into()),
+        (Some(f), None) => CatenaryDesign::read(Path::new(f))?,
+        (None, p) => Preset::from_name(p.unwrap_or("EN50318-2002"))?.catenary(),
+    };
     if let Some(p) = number(args, "--presag", None)? {
-        design.presag = p;
+        design.set_presag(p);
     }
     if let Some(e) = number(args, "--element-length", None)? {
         design.element_length = e;
@@ -240,30 +254,89 @@ pub fn catenary(args: &[String]) -> Result<String, String> {
         if !(s >= 1.0 && s.fract() == 0.0) {
             return Err(format!("--spans needs a whole number of at least 1, got {s}"));
         }
-        design.spans = s as usize;
-        design.evaluated_spans = 0..design.spans;
+        design.set_span_count(s as usize);
+        design.evaluated_spans = 0..design.span_count();
     }
     let cat = Catenary::new(&design, Options::default()).map_err(|e| e.to_string())?;
     let (mesh, q) = (cat.mesh(), &cat.static_state().q);
+    let layout = cat.layout().ok_or("the catenary has no layout")?;
+    let mut out = String::new();
+    if args.iter().any(|a| a == "--elasticity") {
+        // Default: the first evaluated span (the first central one).
+        let span = match number(args, "--span", None)? {
+            Some(s) if s >= 1.0 && s.fract() == 0.0 && s as usize <= design.span_count() => s as usize - 1,
+            Some(s) => return Err(format!("--span needs a span number from 1 to {}, got {s}", design.span_count())),
+            None => design.evaluated_spans.start,
+        };
+        let x = design.support_positions();
+        let xs = elasticity::stations(x[span], x[span + 1], elasticity::INTERVAL);
+        let e = elasticity::uplift_curve(mesh, q, layout.contact, &xs, elasticity::FORCE)?;
+        let (lo, hi) = e.range();
+        let _ = writeln!(
+            out,
+            "# {}: elasticity of span {} ({} m to {} m): static uplift under {} N every {} m; {:.2} to {:.2} mm/100 N, mean {:.2} mm/100 N, non-uniformity (e_max - e_min)/(e_max + e_min) = {:.3}",
+            design.name,
+            span + 1,
+            x[span],
+            x[span + 1],
+            elasticity::FORCE,
+            elasticity::INTERVAL,
+            lo * 1e5,
+            hi * 1e5,
+            e.mean() * 1e5,
+            e.non_uniformity()
+        );
+        out.push_str("x,uplift_mm_per_100N\n");
+        for (x, u) in e.x.iter().zip(e.per_newton()) {
+            let _ = writeln!(out, "{x},{:.4}", u * 1e5);
+        }
+        return Ok(out);
+    }
     let forces = cat.static_dropper_forces();
     // The contact wire, its clamps and the half of each dropper lumped on it.
     let weight = (design.contact_wire.mass_per_length * design.length()
         + mesh.droppers.iter().map(|d| design.clamp_mass_contact + 0.5 * design.dropper_mass_per_length * d.length).sum::<f64>())
         * GRAVITY;
-    let mut out = String::new();
+    let lengths: Vec<f64> = design.spans.iter().map(|s| s.length).collect();
+    let spans = if lengths.iter().all(|&l| l == lengths[0]) {
+        format!("{} spans of {} m", lengths.len(), lengths[0])
+    } else {
+        format!("{} spans of {} m", lengths.len(), lengths.iter().map(f64::to_string).collect::<Vec<_>>().join(", "))
+    };
     let _ = writeln!(
         out,
-        "# {}: {} spans of {} m, {} droppers carrying {:.1} N of the {:.1} N that the contact wire, its clamps and the droppers' lower halves weigh (the steady arms and the anchors carry the rest)",
-        preset.name(),
-        design.spans,
-        design.span_length,
+        "# {}: {spans}, {} droppers carrying {:.1} N of the {:.1} N that the contact wire, its clamps and the droppers' lower halves weigh (the steady arms and the anchors carry the rest)",
+        design.name,
         mesh.droppers.len(),
         forces.iter().sum::<f64>(),
         weight
     );
+    // Supports: the inner ones carry a steady arm and a messenger support (spring
+    // forces in that order, `springs` pairs); the anchors hold both wires fixed.
+    let spring_forces = &cat.static_state().spring_forces;
+    for (i, (x, s)) in design.support_positions().iter().zip(&design.supports).enumerate() {
+        // Inner support i is the (i − 1)-th steady arm and messenger support.
+        let forces = match i.checked_sub(1).filter(|&k| k < layout.steady_arms.len()) {
+            Some(k) => format!(
+                "steady arm {:.1} N, messenger support {:.1} N",
+                spring_forces[layout.steady_arms[k]],
+                spring_forces[layout.messenger_supports[k]]
+            ),
+            None => "anchor".into(),
+        };
+        let _ = writeln!(
+            out,
+            "# support {}: x {x} m, encumbrance {} m, stagger {:+} m, contact wire {:.4} m, messenger {:.4} m, {forces}",
+            i + 1,
+            s.encumbrance,
+            s.stagger,
+            q[dof(layout.support_contact_nodes[i], Z)],
+            q[dof(layout.support_messenger_nodes[i], Z)]
+        );
+    }
     out.push_str("x,span,length,force,contact_wire_z,messenger_z\n");
     for (i, d) in mesh.droppers.iter().enumerate() {
-        let span = (d.x / design.span_length).floor() as usize + 1;
+        let span = design.span_at(d.x).map_or(0, |(k, _)| k + 1);
         let _ = writeln!(
             out,
             "{},{},{:.6},{:.3},{:.6},{:.6}",

@@ -19,8 +19,11 @@ usage:
       print the wheel/rail contact geometry (and, with --load, the loaded free-rolling wheelset) as CSV
   railfmu conicity [profile options as for contact | --dr-table FILE.csv] [--amplitude 0.001:0.010:0.001]
       print the EN 15302 equivalent conicity against the amplitude as CSV
-  railfmu catenary [--preset EN50318-2002|EN50318-2018-simple] [--presag M] [--element-length M] [--spans N]
-      print the static state (form finding) of a catenary: every dropper's length and force as CSV
+  railfmu catenary [LINE.json | --preset EN50318-2002|EN50318-2018-simple] [--presag M] [--element-length M] [--spans N]
+                   [--elasticity [--span N]]
+      print the static state (form finding) of a line file or a preset: its supports, every dropper's
+      length and force as CSV; with --elasticity the static uplift per 100 N every 0.5 m along span N
+      (default the first evaluated one) and its non-uniformity factor
   railfmu vehicle FILE.json [--speed 30] [--creep linear|she|polach|fastsim] [--mu 0.36]
                   [--wheel S1002|FILE|conical --rail UIC60|FILE --inclination 0.025 --conicity 0.05]
       print a vehicle's static equilibrium (wheel loads, suspension forces and deflections, body

@@ -56,41 +56,76 @@ impl Wire {
     }
 }
 
+/// One span: the stretch between two consecutive supports.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Span {
+    /// Distance between its supports [m].
+    pub length: f64,
+    /// Dropper positions from the span's first support, increasing, inside the span [m].
+    pub droppers: Vec<f64>,
+    /// Largest design pre-sag of the contact wire, mid-way between the span's outer
+    /// droppers [m] (see the module's conventions).
+    pub presag: f64,
+}
+
+/// One support (cantilever): where the messenger is held and the contact wire
+/// registered.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Support {
+    /// System height (encumbrance): messenger above contact wire at the support [m].
+    pub encumbrance: f64,
+    /// Stagger: lateral offset of the contact wire from the track centre line at the
+    /// support, positive to the left [m]. Read, checked and reported; the dynamics
+    /// are planar (module [`super::mesh`] says why).
+    pub stagger: f64,
+}
+
+/// The registration arm, in series between the steady arm and the cantilever.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Arm {
+    /// [kg]
+    pub mass: f64,
+    /// Vertical stiffness [N/m].
+    pub stiffness: f64,
+}
+
 /// The planar (vertical plane along the track) design of a simple catenary.
 #[derive(Clone, Debug, PartialEq)]
 pub struct CatenaryDesign {
-    /// Number of spans modelled (the line ends at the last support).
-    pub spans: usize,
-    /// Distance between two supports [m].
-    pub span_length: f64,
+    /// Name of the line (the file's, or the preset's).
+    pub name: String,
+    /// The spans modelled, in order from the first support (the line ends at the
+    /// last support).
+    pub spans: Vec<Span>,
+    /// The supports, `spans.len() + 1` of them; the first and the last are the
+    /// anchors, where both wires are held fixed.
+    pub supports: Vec<Support>,
     pub contact_wire: Wire,
     pub messenger_wire: Wire,
-    /// System height (encumbrance): messenger above contact wire at the supports [m].
-    pub encumbrance: f64,
     /// Height of the contact wire above the rail at the supports [m].
     pub contact_wire_height: f64,
-    /// Largest design pre-sag of the contact wire, mid-way between the outer
-    /// droppers [m] (see the module's conventions).
-    pub presag: f64,
-    /// Dropper positions from the span's first support, increasing, inside the span [m].
-    pub droppers: Vec<f64>,
     /// Mass per unit length of a dropper [kg/m] (half of each dropper's mass is
     /// lumped on each of its ends).
     pub dropper_mass_per_length: f64,
-    /// Stiffness of a dropper in tension when `dropper_ea` is `None` [N/m]; in
-    /// compression a dropper has none (it goes slack).
+    /// Stiffness of a dropper in tension when `dropper_ea` is `None` [N/m].
     pub dropper_stiffness: f64,
     /// Axial stiffness E·A of a dropper [N]; when set, a dropper of length `l` has
     /// the tension stiffness E·A/l instead of `dropper_stiffness`.
     pub dropper_ea: Option<f64>,
+    /// Whether a dropper goes slack in compression (no stiffness there: a wire
+    /// dropper, the usual case); if not, it is a linear spring both ways (a rod).
+    pub dropper_slack: bool,
     /// Mass of the dropper clamp on the contact wire [kg].
     pub clamp_mass_contact: f64,
     /// Mass of the dropper clamp on the messenger wire [kg].
     pub clamp_mass_messenger: f64,
-    /// Mass of a steady (registration) arm, lumped on the contact wire at a support [kg].
+    /// Mass of a steady arm, lumped on the contact wire at a support [kg].
     pub steady_arm_mass: f64,
-    /// Vertical stiffness of a steady arm, contact wire at a support to ground [N/m].
+    /// Vertical stiffness of a steady arm, contact wire at a support to the
+    /// registration arm (to ground when there is none) [N/m].
     pub steady_arm_stiffness: f64,
+    /// The registration arm that carries the steady arm; `None`: rigid.
+    pub registration_arm: Option<Arm>,
     /// Vertical stiffness of a messenger support (cantilever) [N/m].
     pub messenger_support_stiffness: f64,
     /// Rayleigh damping C = α M + β K: mass-proportional coefficient α [1/s].
@@ -117,11 +152,14 @@ pub struct Stage {
     pub damping: f64,
 }
 
-/// A lumped-mass pantograph: two or three stages, from the pan-head (first) down to
-/// the lowest frame (last), the last one sprung on the roof.
+/// The most masses of a lumped-mass pantograph.
+pub const MAX_STAGES: usize = 8;
+
+/// A lumped-mass pantograph: 1 to [`MAX_STAGES`] stages, from the pan-head (first)
+/// down to the lowest frame (last), the last one sprung on the roof.
 #[derive(Clone, Debug, PartialEq)]
 pub struct PantographDesign {
-    /// The stages from the head down (2 or 3).
+    /// The stages from the head down.
     pub stages: Vec<Stage>,
     /// Static uplift force, applied on the lowest frame [N]: the contact force at rest
     /// with the pan-head at the contact wire's mean static height (the FMU sets the
@@ -166,33 +204,68 @@ fn non_negative(name: &str, v: f64) -> Result<(), DesignError> {
     }
 }
 
+/// The most spans, droppers per span and finite-element stations a line may have:
+/// every size read from a file is checked against these before anything is
+/// allocated for it (200 spans are 10 km or more; 50 000 stations are 400 000
+/// coordinates, about 100 MB of band factor).
+pub const MAX_SPANS: usize = 200;
+pub const MAX_DROPPERS_PER_SPAN: usize = 64;
+pub const MAX_STATIONS: usize = 50_000;
+/// Largest stagger accepted [m]: wider than the working width of any pan head
+/// (EN 50367: 1600 mm and 1950 mm heads, half widths 0.8 and 0.975 m); a larger
+/// value is a unit mistake (mm for m).
+pub const MAX_STAGGER: f64 = 1.0;
+
 impl CatenaryDesign {
+    /// Number of spans.
+    pub fn span_count(&self) -> usize {
+        self.spans.len()
+    }
+
     /// Length of the modelled line, first to last support [m].
     pub fn length(&self) -> f64 {
-        self.spans as f64 * self.span_length
+        self.spans.iter().map(|s| s.length).sum()
     }
 
     /// Positions of the supports, `spans + 1` of them [m].
-    pub fn supports(&self) -> Vec<f64> {
-        (0..=self.spans).map(|i| i as f64 * self.span_length).collect()
+    pub fn support_positions(&self) -> Vec<f64> {
+        let mut x = Vec::with_capacity(self.spans.len() + 1);
+        x.push(0.0);
+        for s in &self.spans {
+            x.push(x[x.len() - 1] + s.length);
+        }
+        x
     }
 
     /// Positions of all droppers along the line, span after span [m].
     pub fn dropper_positions(&self) -> Vec<f64> {
-        (0..self.spans)
-            .flat_map(|i| self.droppers.iter().map(move |d| i as f64 * self.span_length + d))
-            .collect()
+        let starts = self.support_positions();
+        self.spans.iter().zip(starts).flat_map(|(s, x0)| s.droppers.iter().map(move |d| x0 + d)).collect()
+    }
+
+    /// The span that holds `x` and `x` from its first support (a support belongs to
+    /// the span that it begins; the last one to the last span).
+    pub fn span_at(&self, x: f64) -> Option<(usize, f64)> {
+        let mut x0 = 0.0;
+        for (i, s) in self.spans.iter().enumerate() {
+            if x < x0 + s.length || i + 1 == self.spans.len() {
+                return (x >= x0 && x <= x0 + s.length).then_some((i, x - x0));
+            }
+            x0 += s.length;
+        }
+        None
     }
 
     /// Design pre-sag of the contact wire at `x` along the line (positive downwards) [m].
     pub fn presag_at(&self, x: f64) -> f64 {
-        let (Some(&first), Some(&last)) = (self.droppers.first(), self.droppers.last()) else { return 0.0 };
-        let local = x - (x / self.span_length).floor() * self.span_length;
+        let Some((i, local)) = self.span_at(x) else { return 0.0 };
+        let span = &self.spans[i];
+        let (Some(&first), Some(&last)) = (span.droppers.first(), span.droppers.last()) else { return 0.0 };
         let w = last - first;
         if w <= 0.0 || local <= first || local >= last {
             return 0.0;
         }
-        4.0 * self.presag * (local - first) * (last - local) / (w * w)
+        4.0 * span.presag * (local - first) * (last - local) / (w * w)
     }
 
     /// Design height of the contact wire at `x` [m].
@@ -208,75 +281,195 @@ impl CatenaryDesign {
         }
     }
 
-    /// Start and end of the evaluation section along the line [m].
-    pub fn evaluation_section(&self) -> (f64, f64) {
-        (self.evaluated_spans.start as f64 * self.span_length, self.evaluated_spans.end as f64 * self.span_length)
+    /// Vertical stiffness of the contact wire's support: the steady arm in series
+    /// with the registration arm, 1/k = 1/k_sa + 1/k_ra [N/m].
+    pub fn contact_support_stiffness(&self) -> f64 {
+        match self.registration_arm {
+            Some(ra) if self.steady_arm_stiffness + ra.stiffness > 0.0 => {
+                self.steady_arm_stiffness * ra.stiffness / (self.steady_arm_stiffness + ra.stiffness)
+            }
+            Some(_) => 0.0,
+            None => self.steady_arm_stiffness,
+        }
     }
 
-    /// Checks that the design describes a catenary that can be built.
-    pub fn validate(&self) -> Result<(), DesignError> {
-        if self.spans == 0 {
-            return Err(DesignError("catenary.spans must be at least 1".into()));
+    /// The support masses lumped on the contact wire at a support [kg]: the steady
+    /// arm, and the registration arm's mass weighted by the square of the share of
+    /// the contact wire's deflection that it moves, (k_sa/(k_sa + k_ra))². That is
+    /// Rayleigh's method on the static deflection shape of the two springs in series
+    /// (the kinetic energy of the joint, at r·w, is m_ra r² ẇ²/2): exact for a
+    /// registration arm much stiffer than the steady arm (it barely moves) and for a
+    /// much softer one (it moves with the wire), and it spares every support a
+    /// degree of freedom that would widen the band of the step matrix.
+    pub fn contact_support_mass(&self) -> f64 {
+        match self.registration_arm {
+            Some(ra) if self.steady_arm_stiffness + ra.stiffness > 0.0 => {
+                let r = self.steady_arm_stiffness / (self.steady_arm_stiffness + ra.stiffness);
+                self.steady_arm_mass + ra.mass * r * r
+            }
+            Some(ra) => self.steady_arm_mass + ra.mass,
+            None => self.steady_arm_mass,
         }
-        positive("catenary.span_length", self.span_length)?;
+    }
+
+    /// Start and end of the evaluation section along the line [m].
+    pub fn evaluation_section(&self) -> (f64, f64) {
+        let x = self.support_positions();
+        (x[self.evaluated_spans.start.min(self.spans.len())], x[self.evaluated_spans.end.min(self.spans.len())])
+    }
+
+    /// Number of mesh stations (nodes of each wire) that [`super::mesh::Mesh`] makes:
+    /// every interval between supports and droppers divided into elements no longer
+    /// than `element_length` (saturating, so that an absurd element length does not
+    /// overflow before the bound catches it).
+    pub fn station_count(&self) -> usize {
+        let mut n = 1usize;
+        for s in &self.spans {
+            let mut prev = 0.0;
+            for &d in s.droppers.iter().chain(std::iter::once(&s.length)) {
+                let k = ((d - prev) / self.element_length - 1e-9).ceil().max(1.0);
+                n = n.saturating_add(if k < 1e12 { k as usize } else { usize::MAX / 2 });
+                prev = d;
+            }
+        }
+        n
+    }
+
+    /// Repeats or truncates the spans to `count`: span `i` becomes the old span
+    /// `i mod n`, support `i` the old support `i` where there is one, else support
+    /// `i mod n` (so that a periodic line stays periodic).
+    pub fn set_span_count(&mut self, count: usize) {
+        let n = self.spans.len();
+        if n == 0 {
+            return;
+        }
+        let (spans, supports) = (self.spans.clone(), self.supports.clone());
+        self.spans = (0..count).map(|i| spans[i % n].clone()).collect();
+        self.supports = (0..=count).map(|i| supports.get(i).unwrap_or(&supports[i % n]).clone()).collect();
+    }
+
+    /// Sets the length of every span [m].
+    pub fn set_span_length(&mut self, length: f64) {
+        self.spans.iter_mut().for_each(|s| s.length = length);
+    }
+
+    /// Sets the pre-sag of every span [m].
+    pub fn set_presag(&mut self, presag: f64) {
+        self.spans.iter_mut().for_each(|s| s.presag = presag);
+    }
+
+    /// Sets the dropper positions of every span [m].
+    pub fn set_droppers(&mut self, droppers: &[f64]) {
+        self.spans.iter_mut().for_each(|s| s.droppers = droppers.to_vec());
+    }
+
+    /// Sets the encumbrance at every support [m].
+    pub fn set_encumbrance(&mut self, encumbrance: f64) {
+        self.supports.iter_mut().for_each(|s| s.encumbrance = encumbrance);
+    }
+
+    /// Checks that the design describes a catenary that can be built. Messages name
+    /// the value by its key in the line file (`spans[2].length`).
+    pub fn validate(&self) -> Result<(), DesignError> {
+        if self.spans.is_empty() || self.spans.len() > MAX_SPANS {
+            return Err(DesignError(format!("spans: a line has 1 to {MAX_SPANS} spans (got {})", self.spans.len())));
+        }
+        if self.supports.len() != self.spans.len() + 1 {
+            return Err(DesignError(format!(
+                "supports: {} spans need {} supports (got {})",
+                self.spans.len(),
+                self.spans.len() + 1,
+                self.supports.len()
+            )));
+        }
         for (name, w) in [("contact_wire", &self.contact_wire), ("messenger_wire", &self.messenger_wire)] {
             positive(&format!("{name}.mass_per_length"), w.mass_per_length)?;
             positive(&format!("{name}.tension"), w.tension)?;
             positive(&format!("{name}.EA"), w.ea)?;
             non_negative(&format!("{name}.EI"), w.ei)?;
         }
-        positive("catenary.encumbrance", self.encumbrance)?;
-        positive("catenary.contact_wire_height", self.contact_wire_height)?;
-        non_negative("catenary.presag", self.presag)?;
-        if self.droppers.is_empty() {
-            return Err(DesignError("catenary.droppers: a span needs at least one dropper".into()));
-        }
-        for (i, &d) in self.droppers.iter().enumerate() {
-            if !(d.is_finite() && d > 0.0 && d < self.span_length) {
+        positive("contact_wire_height", self.contact_wire_height)?;
+        for (i, s) in self.supports.iter().enumerate() {
+            positive(&format!("supports[{i}].encumbrance"), s.encumbrance)?;
+            if !(s.stagger.is_finite() && s.stagger.abs() <= MAX_STAGGER) {
                 return Err(DesignError(format!(
-                    "catenary.droppers: dropper {} at {d} m lies outside the span (0, {} m)",
-                    i + 1,
-                    self.span_length
-                )));
-            }
-            if i > 0 && d <= self.droppers[i - 1] {
-                return Err(DesignError(format!(
-                    "catenary.droppers: dropper positions must increase (dropper {} at {d} m follows {} m)",
-                    i + 1,
-                    self.droppers[i - 1]
+                    "supports[{i}].stagger = {} m: beyond ±{MAX_STAGGER} m, wider than any pan head (is it in mm?)",
+                    s.stagger
                 )));
             }
         }
-        if self.presag >= self.encumbrance {
-            return Err(DesignError(format!(
-                "catenary.presag {} m is not smaller than the encumbrance {} m",
-                self.presag, self.encumbrance
-            )));
+        for (i, s) in self.spans.iter().enumerate() {
+            let key = format!("spans[{i}]");
+            positive(&format!("{key}.length"), s.length)?;
+            non_negative(&format!("{key}.presag"), s.presag)?;
+            if s.droppers.is_empty() || s.droppers.len() > MAX_DROPPERS_PER_SPAN {
+                return Err(DesignError(format!(
+                    "{key}.droppers: a span needs at least one dropper and at most {MAX_DROPPERS_PER_SPAN} (got {})",
+                    s.droppers.len()
+                )));
+            }
+            for (j, &d) in s.droppers.iter().enumerate() {
+                if !(d.is_finite() && d > 0.0 && d < s.length) {
+                    return Err(DesignError(format!(
+                        "{key}.droppers: dropper {} at {d} m lies outside the span (0, {} m)",
+                        j + 1,
+                        s.length
+                    )));
+                }
+                if j > 0 && d <= s.droppers[j - 1] {
+                    return Err(DesignError(format!(
+                        "{key}.droppers: dropper positions must increase (dropper {} at {d} m follows {} m)",
+                        j + 1,
+                        s.droppers[j - 1]
+                    )));
+                }
+            }
+            let encumbrance = self.supports[i].encumbrance.min(self.supports[i + 1].encumbrance);
+            if s.presag >= encumbrance {
+                return Err(DesignError(format!(
+                    "{key}.presag {} m is not smaller than the encumbrance {encumbrance} m at its supports",
+                    s.presag
+                )));
+            }
         }
-        non_negative("dropper.mass_per_length", self.dropper_mass_per_length)?;
+        non_negative("droppers.mass_per_length", self.dropper_mass_per_length)?;
         match self.dropper_ea {
-            Some(ea) => positive("dropper.EA", ea)?,
-            None => positive("dropper.stiffness", self.dropper_stiffness)?,
+            Some(ea) => positive("droppers.EA", ea)?,
+            None => positive("droppers.stiffness", self.dropper_stiffness)?,
         }
-        non_negative("clamp.mass_contact", self.clamp_mass_contact)?;
-        non_negative("clamp.mass_messenger", self.clamp_mass_messenger)?;
+        non_negative("clamps.contact_wire", self.clamp_mass_contact)?;
+        non_negative("clamps.messenger_wire", self.clamp_mass_messenger)?;
         non_negative("steady_arm.mass", self.steady_arm_mass)?;
         non_negative("steady_arm.stiffness", self.steady_arm_stiffness)?;
+        if let Some(ra) = self.registration_arm {
+            non_negative("registration_arm.mass", ra.mass)?;
+            positive("registration_arm.stiffness", ra.stiffness)?;
+        }
         positive("messenger_support.stiffness", self.messenger_support_stiffness)?;
         non_negative("damping.alpha", self.rayleigh_alpha)?;
         non_negative("damping.beta", self.rayleigh_beta)?;
-        positive("catenary.element_length", self.element_length)?;
-        if self.element_length > self.span_length {
+        positive("element_length", self.element_length)?;
+        let shortest = self.spans.iter().map(|s| s.length).fold(f64::INFINITY, f64::min);
+        if self.element_length > shortest {
             return Err(DesignError(format!(
-                "catenary.element_length {} m exceeds the span length {} m",
-                self.element_length, self.span_length
+                "element_length {} m exceeds the shortest span, {shortest} m",
+                self.element_length
+            )));
+        }
+        let stations = self.station_count();
+        if stations > MAX_STATIONS {
+            return Err(DesignError(format!(
+                "element_length {} m gives {stations} nodes per wire, more than {MAX_STATIONS}",
+                self.element_length
             )));
         }
         let r = &self.evaluated_spans;
-        if r.start >= r.end || r.end > self.spans {
+        if r.start >= r.end || r.end > self.spans.len() {
             return Err(DesignError(format!(
-                "catenary.evaluated_spans {}..{} is not a non-empty range of the {} spans",
-                r.start, r.end, self.spans
+                "evaluated_spans {}..{} is not a non-empty range of the {} spans",
+                r.start + 1,
+                r.end,
+                self.spans.len()
             )));
         }
         Ok(())
@@ -296,24 +489,26 @@ impl PantographDesign {
 
     /// Checks that the pantograph can be built.
     pub fn validate(&self) -> Result<(), DesignError> {
-        if !(2..=3).contains(&self.stages.len()) {
+        if !(1..=MAX_STAGES).contains(&self.stages.len()) {
             return Err(DesignError(format!(
-                "pantograph: a lumped-mass model has 2 or 3 masses (got {})",
+                "pantograph: a lumped-mass model has 1 to {MAX_STAGES} masses (got {})",
                 self.stages.len()
             )));
         }
+        // Named by the pantograph file's key and the FMU's parameter.
+        let key = |i: usize, file: &str, fmu: char| format!("masses[{i}].{file} (pantograph.{fmu}{})", i + 1);
         for (i, s) in self.stages.iter().enumerate() {
-            positive(&format!("pantograph.m{}", i + 1), s.mass)?;
-            non_negative(&format!("pantograph.k{}", i + 1), s.stiffness)?;
-            non_negative(&format!("pantograph.c{}", i + 1), s.damping)?;
+            positive(&key(i, "mass", 'm'), s.mass)?;
+            non_negative(&key(i, "stiffness", 'k'), s.stiffness)?;
+            non_negative(&key(i, "damping", 'c'), s.damping)?;
         }
         // Between two masses a spring is needed, else the head is a free body.
         for (i, s) in self.stages[..self.stages.len() - 1].iter().enumerate() {
-            positive(&format!("pantograph.k{}", i + 1), s.stiffness)?;
+            positive(&key(i, "stiffness", 'k'), s.stiffness)?;
         }
-        non_negative("pantograph.static_uplift", self.static_uplift)?;
+        non_negative("static_uplift (pantograph.static_uplift)", self.static_uplift)?;
         if !self.aero_coefficient.is_finite() {
-            return Err(DesignError("pantograph.aero_coefficient must be finite".into()));
+            return Err(DesignError("aero_coefficient (pantograph.aero_coefficient) must be finite".into()));
         }
         Ok(())
     }
@@ -361,6 +556,15 @@ impl Preset {
         }
     }
 
+    /// The preset's line file and pantograph file: their names in the FMU's
+    /// `resources/` and their text (shipped there, and what the preset reads).
+    pub fn files(self) -> [(&'static str, &'static str); 2] {
+        match self {
+            Preset::En50318_2002 => [LINE_2002, PANTOGRAPH_2002],
+            Preset::En50318_2018Simple => [LINE_2018_SIMPLE, PANTOGRAPH_2018],
+        }
+    }
+
     /// The speeds [m/s] at which the standard runs the reference model.
     pub fn reference_speeds(self) -> [f64; 2] {
         match self {
@@ -370,7 +574,18 @@ impl Preset {
     }
 }
 
-/// The EN 50318:2002 reference catenary.
+/// The shipped line and pantograph files: (name in the FMU's `resources/`, text).
+pub const LINE_2002: (&str, &str) = ("lines/EN50318-2002.json", include_str!("lines/EN50318-2002.json"));
+pub const LINE_2018_SIMPLE: (&str, &str) = ("lines/EN50318-2018-simple.json", include_str!("lines/EN50318-2018-simple.json"));
+pub const PANTOGRAPH_2002: (&str, &str) = ("pantographs/EN50318-2002.json", include_str!("pantographs/EN50318-2002.json"));
+pub const PANTOGRAPH_2018: (&str, &str) = ("pantographs/EN50318-2018.json", include_str!("pantographs/EN50318-2018.json"));
+
+/// A shipped file's design (tested valid: `shipped_files_are_the_presets`).
+fn shipped<T>(file: (&str, &str), parse: fn(&str, &str) -> Result<T, String>) -> T {
+    parse(file.1, file.0).unwrap_or_else(|e| panic!("the shipped file is invalid: {e}"))
+}
+
+/// The EN 50318:2002 reference catenary (the shipped `lines/EN50318-2002.json`).
 ///
 /// | value | source |
 /// |---|---|
@@ -388,6 +603,8 @@ impl Preset {
 /// | droppers and clamps massless, steady arm 0 kg | **assumed**: the reported 2002 set lists no such masses; the 2018 set adds them |
 /// | element length 1.0 m | **assumed**: with the default 2 ms step the contact-force statistics are converged (halving both changes the standard deviation at 300 km/h by 0.2 %, `benches/catenary.rs`) |
 /// | evaluated spans 5 and 6 (0-based 4..6) | the two central spans of ten (ref. notes: "two spans in the middle of ten") |
+/// | stagger ±0.2 m, alternating | **assumed**: the set is planar; ±0.2 m is a usual stagger, and the planar dynamics do not use it |
+/// | no registration arm (rigid), droppers slack in compression | as the reported set |
 ///
 /// On the pre-sag: the reported 60 m set lists 55 mm, but 55 mm is the pre-sag of
 /// the 55 m benchmark catenary (span/1000, a parabola between the outer droppers:
@@ -407,31 +624,11 @@ impl Preset {
 /// keep the reported value; the support-uplift statistic (48–55 mm at 250 km/h)
 /// is the check on it.
 pub fn en50318_2002_catenary() -> CatenaryDesign {
-    CatenaryDesign {
-        spans: 10,
-        span_length: 60.0,
-        contact_wire: Wire { mass_per_length: 1.35, tension: 20_000.0, ea: 1.5e7, ei: 195.0 },
-        messenger_wire: Wire { mass_per_length: 1.07, tension: 16_000.0, ea: 1.2e7, ei: 131.7 },
-        encumbrance: 1.2,
-        contact_wire_height: 5.3,
-        presag: 0.0,
-        droppers: vec![5.0, 10.5, 17.0, 23.5, 30.0, 36.5, 43.0, 49.5, 55.0],
-        dropper_mass_per_length: 0.0,
-        dropper_stiffness: 1.0e5,
-        dropper_ea: None,
-        clamp_mass_contact: 0.0,
-        clamp_mass_messenger: 0.0,
-        steady_arm_mass: 0.0,
-        steady_arm_stiffness: 300.0,
-        messenger_support_stiffness: 5.0e4,
-        rayleigh_alpha: 0.0125,
-        rayleigh_beta: 1.0e-4,
-        element_length: 1.0,
-        evaluated_spans: 4..6,
-    }
+    shipped(LINE_2002, CatenaryDesign::parse)
 }
 
-/// The EN 50318:2002 reference pantograph: two masses.
+/// The EN 50318:2002 reference pantograph: two masses (the shipped
+/// `pantographs/EN50318-2002.json`).
 ///
 /// Head m1 = 7.2 kg, k1 = 4200 N/m, c1 = 10 N·s/m (head to frame); frame m2 = 15 kg,
 /// k2 = 50 N/m, c2 = 90 N·s/m (frame to roof): reported 2002 set (ref. notes).
@@ -439,17 +636,11 @@ pub fn en50318_2002_catenary() -> CatenaryDesign {
 /// with the acceptance range of the mean contact force (110–120 N), which for a
 /// linear pantograph on a fixed base equals the uplift.
 pub fn en50318_2002_pantograph() -> PantographDesign {
-    PantographDesign {
-        stages: vec![
-            Stage { mass: 7.2, stiffness: 4200.0, damping: 10.0 },
-            Stage { mass: 15.0, stiffness: 50.0, damping: 90.0 },
-        ],
-        static_uplift: 120.0,
-        aero_coefficient: 0.0,
-    }
+    shipped(PANTOGRAPH_2002, PantographDesign::parse)
 }
 
-/// The simple AC catenary of EN 50318:2018 = the 2015 benchmark catenary.
+/// The simple AC catenary of EN 50318:2018 = the 2015 benchmark catenary (the
+/// shipped `lines/EN50318-2018-simple.json`).
 ///
 /// | value | source |
 /// |---|---|
@@ -466,35 +657,16 @@ pub fn en50318_2002_pantograph() -> PantographDesign {
 /// | contact wire height 5.3 m | **assumed**, a datum only |
 /// | 10 spans, evaluated spans 5 and 6 | **assumed**: the same central-two-of-ten convention as the 2002 model |
 /// | element length 1.0 m | **assumed**: converged with the default 2 ms step (halving both changes the standard deviation at 320 km/h by 0.3 %) |
+/// | stagger ±0.2 m, alternating | **assumed**, as for 2002 (not used by the planar dynamics) |
 ///
 /// Where the 2002 and 2018 sets differ (tension 20 vs 22 kN, messenger 1.07 vs
 /// 1.08 kg/m, support stiffnesses) each preset keeps its own source's values.
 pub fn en50318_2018_simple_catenary() -> CatenaryDesign {
-    CatenaryDesign {
-        spans: 10,
-        span_length: 55.0,
-        contact_wire: Wire { mass_per_length: 1.35, tension: 22_000.0, ea: 1.5e7, ei: 195.0 },
-        messenger_wire: Wire { mass_per_length: 1.08, tension: 16_000.0, ea: 1.2e7, ei: 131.7 },
-        encumbrance: 1.2,
-        contact_wire_height: 5.3,
-        presag: 0.055,
-        droppers: (0..9).map(|k| 4.5 + 5.75 * k as f64).collect(),
-        dropper_mass_per_length: 0.117,
-        dropper_stiffness: 2.0e5,
-        dropper_ea: Some(2.0e5),
-        clamp_mass_contact: 0.165,
-        clamp_mass_messenger: 0.195,
-        steady_arm_mass: 0.0,
-        steady_arm_stiffness: 2673.58,
-        messenger_support_stiffness: 5.0e5,
-        rayleigh_alpha: 0.0125,
-        rayleigh_beta: 1.0e-4,
-        element_length: 1.0,
-        evaluated_spans: 4..6,
-    }
+    shipped(LINE_2018_SIMPLE, CatenaryDesign::parse)
 }
 
-/// The three-mass pantograph of EN 50318:2018 / the benchmark.
+/// The three-mass pantograph of EN 50318:2018 / the benchmark (the shipped
+/// `pantographs/EN50318-2018.json`).
 ///
 /// Head 7.5 kg, 7000 N/m, 45 N·s/m (to the upper frame); upper frame 9 kg,
 /// 15 500 N/m, 0 N·s/m (to the lower frame); lower frame 6 kg, 160 N/m, 100 N·s/m
@@ -506,15 +678,7 @@ pub fn en50318_2018_simple_catenary() -> CatenaryDesign {
 /// at a constant speed gives exactly that force (the standard's force is constant
 /// at each speed; so is ours).
 pub fn en50318_2018_simple_pantograph() -> PantographDesign {
-    PantographDesign {
-        stages: vec![
-            Stage { mass: 7.5, stiffness: 7000.0, damping: 45.0 },
-            Stage { mass: 9.0, stiffness: 15_500.0, damping: 0.0 },
-            Stage { mass: 6.0, stiffness: 160.0, damping: 100.0 },
-        ],
-        static_uplift: 70.0,
-        aero_coefficient: 0.00097 * 3.6 * 3.6,
-    }
+    shipped(PANTOGRAPH_2018, PantographDesign::parse)
 }
 
 #[cfg(test)]
@@ -537,8 +701,8 @@ mod tests {
         // The benchmark's design pre-sag at its nine droppers, in mm.
         let c = en50318_2018_simple_catenary();
         let expected = [0.0, 24.0, 41.0, 52.0, 55.0, 52.0, 41.0, 24.0, 0.0];
-        for (d, e) in c.droppers.iter().zip(expected) {
-            assert!((c.presag_at(3.0 * c.span_length + d) * 1e3 - e).abs() < 0.6, "at {d} m");
+        for (d, e) in c.spans[3].droppers.iter().zip(expected) {
+            assert!((c.presag_at(3.0 * 55.0 + d) * 1e3 - e).abs() < 0.6, "at {d} m");
         }
         assert_eq!(c.presag_at(2.0), 0.0);
     }
@@ -566,19 +730,63 @@ mod tests {
             f(&mut c);
             c.validate().unwrap_err().0
         };
-        assert!(err(&|c| c.spans = 0).contains("spans"));
-        assert!(err(&|c| c.droppers = vec![5.0, 70.0]).contains("outside the span"));
-        assert!(err(&|c| c.droppers = vec![10.0, 5.0]).contains("must increase"));
-        assert!(err(&|c| c.droppers.clear()).contains("at least one dropper"));
+        assert!(err(&|c| c.set_span_count(0)).contains("spans"));
+        assert!(err(&|c| c.set_droppers(&[5.0, 70.0])).contains("outside the span"));
+        assert!(err(&|c| c.set_droppers(&[10.0, 5.0])).contains("must increase"));
+        assert!(err(&|c| c.set_droppers(&[])).contains("at least one dropper"));
         assert!(err(&|c| c.contact_wire.tension = -1.0).contains("contact_wire.tension"));
-        assert!(err(&|c| c.span_length = f64::NAN).contains("span_length"));
+        assert!(err(&|c| c.spans[3].length = f64::NAN).contains("spans[3].length"));
         assert!(err(&|c| c.evaluated_spans = 8..12).contains("evaluated_spans"));
         assert!(err(&|c| c.steady_arm_mass = -0.1).contains("steady_arm.mass"));
+        assert!(err(&|c| c.supports[2].stagger = 300.0).contains("supports[2].stagger"));
+        assert!(err(&|c| c.supports.pop().map(|_| ()).unwrap()).contains("11 supports"));
+        assert!(err(&|c| c.element_length = 1e-4).contains("nodes per wire"));
+        assert!(err(&|c| c.registration_arm = Some(Arm { mass: 1.0, stiffness: 0.0 })).contains("registration_arm.stiffness"));
         let mut p = en50318_2002_pantograph();
-        p.stages.truncate(1);
-        assert!(p.validate().unwrap_err().0.contains("2 or 3 masses"));
+        p.stages.clear();
+        assert!(p.validate().unwrap_err().0.contains("1 to 8 masses"));
         let mut p = en50318_2002_pantograph();
         p.stages[0].mass = 0.0;
-        assert!(p.validate().unwrap_err().0.contains("m1"));
+        let e = p.validate().unwrap_err().0;
+        assert!(e.contains("masses[0].mass") && e.contains("pantograph.m1"), "{e}");
+    }
+
+    /// Lines of spans of different lengths: supports, spans and pre-sag follow them.
+    #[test]
+    fn spans_of_different_lengths() {
+        let mut c = en50318_2018_simple_catenary();
+        c.set_span_count(3);
+        c.spans[1].length = 45.0;
+        c.spans[1].droppers = vec![5.0, 22.5, 40.0];
+        c.evaluated_spans = 0..3;
+        c.validate().unwrap();
+        assert_eq!(c.support_positions(), vec![0.0, 55.0, 100.0, 155.0]);
+        assert_eq!(c.length(), 155.0);
+        assert_eq!(c.span_at(55.0), Some((1, 0.0)));
+        assert_eq!(c.span_at(155.0), Some((2, 55.0)));
+        assert_eq!(c.span_at(155.1), None);
+        assert_eq!(c.dropper_positions()[9..12], [60.0, 77.5, 95.0]);
+        // The middle span's pre-sag peaks mid-way between its outer droppers.
+        assert!((c.presag_at(77.5) - 0.055).abs() < 1e-12);
+        assert_eq!(c.evaluation_section(), (0.0, 155.0));
+        // Repeating keeps the pattern, supports included.
+        c.supports[1].stagger = -0.3;
+        c.set_span_count(7);
+        assert_eq!(c.spans[4].length, 45.0);
+        assert_eq!(c.supports[4].stagger, -0.3);
+    }
+
+    /// The registration arm in series with the steady arm: stiffness and the
+    /// Rayleigh mass of the joint.
+    #[test]
+    fn registration_arm_in_series() {
+        let mut c = en50318_2002_catenary();
+        assert_eq!(c.contact_support_stiffness(), 300.0);
+        assert_eq!(c.contact_support_mass(), 0.0);
+        c.steady_arm_mass = 1.0;
+        c.registration_arm = Some(Arm { mass: 2.0, stiffness: 900.0 });
+        assert!((c.contact_support_stiffness() - 225.0).abs() < 1e-12);
+        // The joint moves by 300/1200 of the wire.
+        assert!((c.contact_support_mass() - (1.0 + 2.0 * 0.0625)).abs() < 1e-12);
     }
 }

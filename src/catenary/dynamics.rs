@@ -38,9 +38,8 @@
 //! static state (and the droppers' small geometric stiffness), which the iteration
 //! removes (modified Newton) in one or two more back-substitutions.
 
-use super::ancf;
 use super::design::CatenaryDesign;
-use super::mesh::{dof, Layout, Mesh, D, Z};
+use super::mesh::{dof, Layout, Mesh, Z};
 use super::pantograph::Formulation;
 use super::band::{BandCholesky, Local};
 use super::sparse::{Assembly, Matrix, Pair};
@@ -411,14 +410,10 @@ impl Catenary {
 
     /// The contact wire's vertical shape vector at `x`: `w(x) = nᵀq`.
     fn contact_vector(&self, x: f64) -> Result<Sparse4, CatenaryError> {
-        let wire = &self.mesh.wires[self.layout.as_ref().map_or(0, |l| l.contact)];
-        let Some((e, xi)) = wire.locate(x) else {
+        self.mesh.vertical_shape(self.layout.as_ref().map_or(0, |l| l.contact), x).ok_or_else(|| {
             let (start, end) = self.extent();
-            return Err(CatenaryError::OffCatenary { x, start, end });
-        };
-        let s = ancf::shape(wire.elements[e].length, xi);
-        let (a, b) = (wire.nodes[e], wire.nodes[e + 1]);
-        Ok([(dof(a, Z), s[0]), (dof(a, D + Z), s[1]), (dof(b, Z), s[2]), (dof(b, D + Z), s[3])])
+            CatenaryError::OffCatenary { x, start, end }
+        })
     }
 
     fn wire_height(&self, q: &[f64], x: f64) -> Result<f64, CatenaryError> {
@@ -529,8 +524,8 @@ impl Catenary {
             for i in 0..n {
                 r[i] -= dq[i];
             }
-            for i in 0..self.mesh.droppers.len() {
-                if self.mesh.dropper_tension(i, qa) <= 0.0 {
+            for (i, dr) in self.mesh.droppers.iter().enumerate() {
+                if dr.is_slack(self.mesh.dropper_geometry(i, qa).0 - dr.length) {
                     self.slack.push(i);
                 }
             }
@@ -540,7 +535,7 @@ impl Catenary {
             self.mk.mul_add(aa, -1.0, dq, -1.0, r);
             for (i, u) in self.dropper_u.iter().enumerate() {
                 let e = self.dropper_elongation[i] + u.iter().map(|&(j, w)| w * (q1[j] - qs[j])).sum::<f64>();
-                if e > 0.0 {
+                if !self.mesh.droppers[i].is_slack(e) {
                     let f = self.mesh.droppers[i].stiffness * e;
                     for &(j, w) in u {
                         r[j] -= f * w;
@@ -569,7 +564,7 @@ impl Catenary {
         for (i, u) in self.dropper_u.iter().enumerate() {
             let e = self.dropper_elongation[i]
                 + u.iter().map(|&(j, w)| w * (self.q1[j] - self.statics.q[j])).sum::<f64>();
-            let slack = e <= 0.0;
+            let slack = self.mesh.droppers[i].is_slack(e);
             let listed = used.get(k) == Some(&i);
             if listed {
                 k += 1;
@@ -791,7 +786,7 @@ mod tests {
     #[test]
     fn alternating_steps_reuse_their_factorisation() {
         let mut d = en50318_2018_simple_catenary();
-        d.spans = 2;
+        d.set_span_count(2);
         d.evaluated_spans = 0..2;
         let options = Options { step: 1e-3, nonlinear: false, ..Options::default() };
         let mut a = Catenary::new(&d, options).unwrap();

@@ -6,14 +6,26 @@
 //! * wires: chains of [`Element`]s, pinned (position fixed, gradient free) at their
 //!   anchors at both ends of the line;
 //! * droppers: tension-only springs between a messenger node and a contact-wire node,
-//!   `F = k·max(0, d − L)` along the dropper (no stiffness in compression: slack);
-//!   their unstretched length `L` is found by the static form finding;
+//!   `F = k·max(0, d − L)` along the dropper (no stiffness in compression: slack),
+//!   or linear both ways (`F = k·(d − L)`) where the design says they do not go
+//!   slack; their unstretched length `L` is found by the static form finding;
 //! * clamps, steady arms and half of each dropper's mass as lumped masses;
 //! * steady arms and messenger supports as vertical springs to ground, with a preload
 //!   (the static support force found by the form finding);
 //! * Rayleigh damping `C = α M + β K_s`, `K_s` the tangent of the wires and supports at
 //!   the static state (the droppers' own damping is not modelled, so that a slack
 //!   dropper transmits nothing).
+//!
+//! # Planar, with stagger
+//! The model lies in the vertical plane along the track; the stagger of the contact
+//! wire (its zig-zag of typically ±0.2–0.3 m between supports) is read, checked and
+//! reported but not modelled. Stagger changes the vertical response little: the
+//! wire's length grows by the factor √(1 + (2s/L)²) − 1 ≈ 2·10⁻⁵ for s = 0.2 m on a
+//! 60 m span, which is what the vertical stiffness and the wave speed see, and the
+//! lateral component of the tension, T·2s/L ≈ 130 N at a 20 kN wire, is taken by the
+//! registration arm horizontally, with no vertical component in a level line. What
+//! stagger does change is where the contact point lies on the pan head (wear and
+//! dewirement), a lateral, not a vertical, question.
 
 use super::ancf::{self, Element, ElementVector, Section};
 use super::design::{CatenaryDesign, GRAVITY};
@@ -63,6 +75,27 @@ pub struct Dropper {
     pub length: f64,
     /// Position along the line [m].
     pub x: f64,
+    /// Whether it goes slack in compression (else a linear spring both ways).
+    pub slack: bool,
+}
+
+impl Dropper {
+    /// Axial force for the elongation `e = d − L` [N], tension positive.
+    #[inline]
+    pub fn force(&self, e: f64) -> f64 {
+        let f = self.stiffness * e;
+        if self.slack {
+            f.max(0.0)
+        } else {
+            f
+        }
+    }
+
+    /// Whether the dropper carries no stiffness at the elongation `e`.
+    #[inline]
+    pub fn is_slack(&self, e: f64) -> bool {
+        self.slack && e <= 0.0
+    }
 }
 
 /// A vertical spring from a node to ground: upward force `preload − k (z − reference)`.
@@ -108,8 +141,8 @@ pub struct Layout {
     pub messenger_supports: Vec<usize>,
     /// Design height of the contact wire at each dropper [m].
     pub dropper_heights: Vec<f64>,
-    /// Design height of the messenger at the supports [m].
-    pub messenger_height: f64,
+    /// Design height of the messenger at each support [m].
+    pub messenger_heights: Vec<f64>,
 }
 
 #[inline]
@@ -144,6 +177,18 @@ impl Mesh {
         [a, a + D, b, b + D]
     }
 
+    /// The vertical shape vector of wire `w` at `x`: the height there is
+    /// `Σ s_k q[i_k]` over the pairs `(i_k, s_k)`, and a vertical point force F there
+    /// loads the coordinate `i_k` by `F s_k` (the cubic Hermite shape functions of
+    /// the element that holds `x`). `None` off the wire.
+    pub fn vertical_shape(&self, w: usize, x: f64) -> Option<[(usize, f64); 4]> {
+        let wire = &self.wires[w];
+        let (e, xi) = wire.locate(x)?;
+        let s = ancf::shape(wire.elements[e].length, xi);
+        let (a, b) = (wire.nodes[e], wire.nodes[e + 1]);
+        Some([(dof(a, Z), s[0]), (dof(a, D + Z), s[1]), (dof(b, Z), s[2]), (dof(b, D + Z), s[3])])
+    }
+
     /// Dropper `i`: current length and unit vector from the contact-wire node to the
     /// messenger node.
     #[inline]
@@ -166,7 +211,7 @@ impl Mesh {
     pub fn dropper_tension(&self, i: usize, q: &[f64]) -> f64 {
         let (d, _) = self.dropper_geometry(i, q);
         let dr = &self.droppers[i];
-        (dr.stiffness * (d - dr.length)).max(0.0)
+        dr.force(d - dr.length)
     }
 
     /// Adds the internal forces (elastic forces of the wires, dropper tensions, ground
@@ -195,8 +240,8 @@ impl Mesh {
     pub fn add_dropper_force(&self, q: &[f64], f: &mut [f64]) {
         for (i, dr) in self.droppers.iter().enumerate() {
             let (d, n) = self.dropper_geometry(i, q);
-            let t = (dr.stiffness * (d - dr.length)).max(0.0);
-            if t > 0.0 {
+            let t = dr.force(d - dr.length);
+            if t != 0.0 {
                 for k in 0..D {
                     // The tension pulls the contact wire towards the messenger.
                     f[dof(dr.contact, k)] -= t * n[k];
@@ -259,9 +304,9 @@ impl Mesh {
     pub fn assemble_dropper_tangent(&self, q: &[f64], all_taut: bool, out: &mut Assembly) {
         for (i, dr) in self.droppers.iter().enumerate() {
             let (d, n) = self.dropper_geometry(i, q);
-            let t = dr.stiffness * (d - dr.length);
-            if t > 0.0 || all_taut {
-                Self::add_link_tangent(out, dr.contact, dr.messenger, n, d, dr.stiffness, t.max(0.0));
+            let e = d - dr.length;
+            if !dr.is_slack(e) || all_taut {
+                Self::add_link_tangent(out, dr.contact, dr.messenger, n, d, dr.stiffness, dr.force(e));
             }
         }
     }
@@ -357,26 +402,25 @@ impl Mesh {
         }
     }
 
-    /// The mesh of a simple catenary (contact wire and messenger over `spans` spans),
+    /// The mesh of a simple catenary (contact wire and messenger over its spans),
     /// before the form finding: dropper lengths and support preloads are first guesses.
     pub fn from_design(c: &CatenaryDesign) -> Result<(Mesh, Layout), String> {
+        // Also bounds every size below (spans, droppers, stations).
         c.validate()?;
         // Stations: every support and dropper, the intervals between them divided
         // evenly into elements no longer than `element_length`.
-        let supports = c.supports();
+        let supports = c.support_positions();
         let droppers = c.dropper_positions();
         let mut keys: Vec<f64> = supports.iter().chain(droppers.iter()).copied().collect();
         keys.sort_by(f64::total_cmp);
         keys.dedup_by(|a, b| (*a - *b).abs() < 1e-9);
-        let mut stations = vec![keys[0]];
+        let mut stations = Vec::with_capacity(c.station_count());
+        stations.push(keys[0]);
         for w in keys.windows(2) {
             let n = ((w[1] - w[0]) / c.element_length - 1e-9).ceil().max(1.0) as usize;
             for k in 1..=n {
                 stations.push(if k == n { w[1] } else { w[0] + (w[1] - w[0]) * k as f64 / n as f64 });
             }
-        }
-        if stations.len() > 2_000_000 {
-            return Err(format!("catenary.element_length {} m gives too many elements", c.element_length));
         }
         let station_of = |x: f64| stations.partition_point(|&s| s < x - 1e-9);
         let ns = stations.len();
@@ -386,14 +430,18 @@ impl Mesh {
 
         let g = GRAVITY;
         let h0 = c.contact_wire_height;
-        let hm = h0 + c.encumbrance;
-        // First guess of the messenger: a parabola carrying both wires' weight.
+        let messenger_heights: Vec<f64> = c.supports.iter().map(|s| h0 + s.encumbrance).collect();
+        // First guess of the messenger: in each span a parabola carrying both wires'
+        // weight below the chord between its supports' heights.
         let w_total = (c.contact_wire.mass_per_length + c.messenger_wire.mass_per_length) * g;
-        let sag = w_total * c.span_length * c.span_length / (8.0 * c.messenger_wire.tension);
-        let sag = sag.min(0.8 * (c.encumbrance - c.presag));
         let messenger_guess = |x: f64| {
-            let xi = (x / c.span_length).fract();
-            hm - 4.0 * sag * xi * (1.0 - xi)
+            let Some((i, local)) = c.span_at(x) else { return h0 };
+            let span = &c.spans[i];
+            let (ha, hb) = (messenger_heights[i], messenger_heights[i + 1]);
+            let clearance = c.supports[i].encumbrance.min(c.supports[i + 1].encumbrance) - span.presag;
+            let sag = (w_total * span.length * span.length / (8.0 * c.messenger_wire.tension)).min(0.8 * clearance);
+            let xi = local / span.length;
+            ha + (hb - ha) * xi - 4.0 * sag * xi * (1.0 - xi)
         };
 
         let mut initial = vec![0.0; n_nodes * NODE_DOFS];
@@ -422,31 +470,33 @@ impl Mesh {
         };
         let wires = vec![wire(&c.contact_wire, (0..ns).map(cw).collect()), wire(&c.messenger_wire, (0..ns).map(mw).collect())];
 
-        let mut mesh_droppers = Vec::new();
-        let mut dropper_heights = Vec::new();
+        let mut mesh_droppers = Vec::with_capacity(droppers.len());
+        let mut dropper_heights = Vec::with_capacity(droppers.len());
         for &x in &droppers {
             let s = station_of(x);
             let length = messenger_guess(x) - c.contact_wire_design_height(x);
-            mesh_droppers.push(Dropper { messenger: mw(s), contact: cw(s), stiffness: c.dropper_stiffness_for(length), length, x });
+            let stiffness = c.dropper_stiffness_for(length);
+            mesh_droppers.push(Dropper { messenger: mw(s), contact: cw(s), stiffness, length, x, slack: c.dropper_slack });
             dropper_heights.push(c.contact_wire_design_height(x));
         }
         let mut springs = Vec::new();
         let (mut steady_arms, mut messenger_supports) = (Vec::new(), Vec::new());
         let mut lumped = Vec::new();
         let (mut sc, mut sm) = (Vec::new(), Vec::new());
+        let (k_contact, m_contact) = (c.contact_support_stiffness(), c.contact_support_mass());
         for (i, &x) in supports.iter().enumerate() {
             let s = station_of(x);
             sc.push(cw(s));
             sm.push(mw(s));
-            if i == 0 || i == c.spans {
+            if i == 0 || i == c.span_count() {
                 continue; // anchors
             }
             steady_arms.push(springs.len());
-            springs.push(GroundSpring { node: cw(s), stiffness: c.steady_arm_stiffness, reference: h0, preload: 0.0 });
+            springs.push(GroundSpring { node: cw(s), stiffness: k_contact, reference: h0, preload: 0.0 });
             messenger_supports.push(springs.len());
-            springs.push(GroundSpring { node: mw(s), stiffness: c.messenger_support_stiffness, reference: hm, preload: 0.0 });
-            if c.steady_arm_mass > 0.0 {
-                lumped.push((cw(s), c.steady_arm_mass));
+            springs.push(GroundSpring { node: mw(s), stiffness: c.messenger_support_stiffness, reference: messenger_heights[i], preload: 0.0 });
+            if m_contact > 0.0 {
+                lumped.push((cw(s), m_contact));
             }
         }
         let mut mesh = Mesh {
@@ -472,7 +522,7 @@ impl Mesh {
                 steady_arms,
                 messenger_supports,
                 dropper_heights,
-                messenger_height: hm,
+                messenger_heights,
             },
         ))
     }
@@ -518,7 +568,7 @@ mod tests {
         // 90 droppers' clamps on both wires.
         assert_eq!(m.lumped.len(), 180);
         let mut bad = c.clone();
-        bad.spans = 0;
+        bad.set_span_count(0);
         assert!(Mesh::from_design(&bad).unwrap_err().contains("spans"));
     }
 }

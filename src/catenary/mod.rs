@@ -6,7 +6,8 @@
 //!   stress, EI bending; Gerstmayr & Shabana 2006), generic over the dimension.
 //! * [`mesh`]: contact wire and messenger of such elements, nodes at every dropper
 //!   and support, tension-only droppers, clamps, steady arms, messenger supports,
-//!   Rayleigh damping, from a [`design::CatenaryDesign`].
+//!   Rayleigh damping, from a [`design::CatenaryDesign`], which a line file
+//!   ([`file`]) describes.
 //! * [`statics`]: Newton on the nonlinear equilibrium with height constraints (sparse
 //!   LU), and the form finding: dropper lengths, support preloads and wire pre-stress
 //!   such that the contact wire passes through its design heights (pre-sag) at the
@@ -30,6 +31,8 @@
 //! ```
 
 pub mod design;
+pub mod file;
+pub mod elasticity;
 pub mod pantograph;
 pub mod statistics;
 pub mod ancf;

@@ -193,7 +193,10 @@ fn update_prestress(mesh: &mut Mesh, q: &[f64], history: &mut [Option<(f64, f64)
 pub fn form_find(mesh: &mut Mesh, layout: &Layout, design: &CatenaryDesign) -> Result<StaticState, String> {
     let mut constraints: Vec<Constraint> =
         layout.dropper_heights.iter().enumerate().map(|(i, &z)| Constraint::DropperHeight { dropper: i, z }).collect();
-    constraints.extend(layout.messenger_supports.iter().map(|&s| Constraint::SpringHeight { spring: s, z: layout.messenger_height }));
+    // Messenger support i (0-based among the inner ones) is at support i + 1.
+    constraints.extend(
+        layout.messenger_supports.iter().enumerate().map(|(i, &s)| Constraint::SpringHeight { spring: s, z: layout.messenger_heights[i + 1] }),
+    );
     let mut q = mesh.initial.clone();
     let mut passes = 0;
     let mut history = vec![None; mesh.wires.len()];
@@ -206,7 +209,7 @@ pub fn form_find(mesh: &mut Mesh, layout: &Layout, design: &CatenaryDesign) -> R
             match *c {
                 Constraint::DropperHeight { dropper, .. } => {
                     let t = eq.multipliers[k];
-                    if t <= 0.0 {
+                    if t <= 0.0 && design.dropper_slack {
                         return Err(format!(
                             "the design needs dropper {} (at {:.3} m) in compression ({t:.1} N): no static state with the design heights",
                             dropper + 1,
@@ -307,7 +310,7 @@ mod tests {
                 * crate::catenary::design::GRAVITY
         };
         let lift = |i: usize| (st.dropper_forces[i] - clamp_weight(i)) / t / (2.0 * mu);
-        let span_of = |x: f64| (x / design.span_length).floor();
+        let span_of = |x: f64| design.span_at(x).map(|(i, _)| i);
         let mut worst_between = 0.0f64;
         for i in 0..mesh.droppers.len() - 1 {
             let (xl, xr) = (mesh.droppers[i].x, mesh.droppers[i + 1].x);
@@ -378,6 +381,8 @@ mod tests {
     /// borrowed from the benchmark catenary): the form finding meets it too.
     #[test]
     fn form_finding_2002_with_presag() {
-        check_form_finding(&CatenaryDesign { element_length: 0.5, presag: 0.055, ..en50318_2002_catenary() });
+        let mut d = CatenaryDesign { element_length: 0.5, ..en50318_2002_catenary() };
+        d.set_presag(0.055);
+        check_form_finding(&d);
     }
 }

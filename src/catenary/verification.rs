@@ -114,7 +114,7 @@ fn taut_string_under_a_moving_force_matches_the_modal_solution() {
 
 fn small_catenary() -> CatenaryDesign {
     let mut d = en50318_2018_simple_catenary();
-    d.spans = 2;
+    d.set_span_count(2);
     d.evaluated_spans = 0..2;
     d.element_length = 1.0;
     d
@@ -279,7 +279,7 @@ fn bad_options_and_designs_are_errors() {
         assert!(matches!(e, super::dynamics::CatenaryError::Invalid(_)), "{e}");
     }
     let mut bad = design.clone();
-    bad.droppers = vec![30.0, 20.0];
+    bad.set_droppers(&[30.0, 20.0]);
     let e = Catenary::new(&bad, Options::default()).err().unwrap();
     assert!(e.to_string().contains("must increase"), "{e}");
     let mut cat = Catenary::new(&design, Options::default()).unwrap();

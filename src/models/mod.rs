@@ -16,6 +16,16 @@ pub fn all() -> Vec<ModelInfo> {
     vec![Wheelset::info(), PantographCatenary::info(), RailVehicle::info()]
 }
 
+/// A file parameter's path: absolute as given, else in the FMU's `resources/`.
+fn resolve_resource(resources: &std::path::Path, name: &str) -> std::path::PathBuf {
+    let path = std::path::Path::new(name);
+    if path.is_absolute() {
+        path.to_path_buf()
+    } else {
+        resources.join(path)
+    }
+}
+
 /// How an integrator's advance over a communication step ends for the FMI layer: a
 /// state the model rejected (a physical limit) ends the run, a numerical failure
 /// may pass at a smaller communication step.

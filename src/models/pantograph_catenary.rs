@@ -2,6 +2,7 @@
 //! [`crate::catenary`] (design, line dynamics, pantograph, statistics).
 
 use crate::catenary::design::{CatenaryDesign, PantographDesign, Preset, Stage};
+use std::path::Path;
 use crate::catenary::dynamics::{Catenary, ContactLoad, Options};
 use crate::catenary::pantograph::{ContactWire, Formulation, Pantograph};
 use crate::catenary::statistics::ContactStatistics;
@@ -81,6 +82,8 @@ pub enum V {
     StatsSupportUplift,
     RhoInf,
     Wires,
+    CatenaryFile,
+    PantographFile,
 }
 
 impl From<V> for u32 {
@@ -169,46 +172,46 @@ fn variables() -> Vec<Variable> {
         Variable::real(Speed, "speed", 250.0 / 3.6).input().quantity(Q::Velocity).min(0.0).max(150.0).describe("Train speed: the contact point moves along the contact wire at this speed"),
         Variable::real(UpliftForce, "pantograph.uplift_force", 0.0).input().quantity(Q::Force).describe("Additional (control) uplift force on the lowest frame, on top of pantograph.static_uplift and the aerodynamic force"),
         Variable::real(BaseZ, "pantograph.base_z", 0.0).input().quantity(Q::Length).min(-0.5).max(0.5).describe("Vertical displacement of the roof mounting (from the vehicle), upwards"),
-        Variable::string(Preset, "preset", "EN50318-2002").parameter().describe("Reference set of the catenary and pantograph values: EN50318-2002 (EN 50318:2002 reference model) or EN50318-2018-simple (simple AC catenary and three-mass pantograph of EN 50318:2018 = the 2015 PantoCat benchmark); each value below overrides it when set"),
-        di(Spans, "catenary.spans", "Number of spans (-1: the preset's; 10 in both presets)"),
-        d(SpanLength, "catenary.span_length", Q::Length, "Span length (-1: the preset's; 60 m / 55 m)"),
-        d(CwMass, "contact_wire.mass_per_length", Q::MassPerLength, "Contact wire mass per length (-1: the preset's; 1.35 kg/m)"),
-        d(CwTension, "contact_wire.tension", Q::Force, "Contact wire tension (-1: the preset's; 20 kN / 22 kN)"),
-        d(CwEa, "contact_wire.EA", Q::Force, "Contact wire axial stiffness (-1: the preset's)"),
-        d(CwEi, "contact_wire.EI", Q::BendingStiffness, "Contact wire bending stiffness (-1: the preset's; 195 N.m2)"),
-        d(MwMass, "messenger_wire.mass_per_length", Q::MassPerLength, "Messenger wire mass per length (-1: the preset's; 1.07 / 1.08 kg/m)"),
-        d(MwTension, "messenger_wire.tension", Q::Force, "Messenger wire tension (-1: the preset's; 16 kN)"),
-        d(MwEa, "messenger_wire.EA", Q::Force, "Messenger wire axial stiffness (-1: the preset's)"),
-        d(MwEi, "messenger_wire.EI", Q::BendingStiffness, "Messenger wire bending stiffness (-1: the preset's; 131.7 N.m2)"),
-        d(Encumbrance, "catenary.encumbrance", Q::Length, "System height at the supports (-1: the preset's; 1.2 m)"),
-        d(CwHeight, "catenary.contact_wire_height", Q::Length, "Contact wire height at the supports (-1: the preset's; 5.3 m)"),
-        d(Presag, "catenary.presag", Q::Length, "Largest contact wire pre-sag, mid-way between the outer droppers (-1: the preset's; 0 / 55 mm)"),
-        Variable::string(Droppers, "catenary.droppers", "").parameter().describe("Dropper positions from the span's first support, increasing, comma-separated, in m (empty: the preset's)"),
-        d(DropperMass, "dropper.mass_per_length", Q::MassPerLength, "Dropper mass per length (-1: the preset's)"),
-        d(DropperStiffness, "dropper.stiffness", Q::TranslationalStiffness, "Dropper stiffness in tension, none in compression (-1: the preset's)"),
-        d(DropperEa, "dropper.EA", Q::Force, "Dropper axial stiffness; when positive a dropper of length l has EA/l instead of dropper.stiffness; 0: use dropper.stiffness (-1: the preset's)"),
-        d(ClampContact, "clamp.mass_contact", Q::Mass, "Dropper clamp mass on the contact wire (-1: the preset's)"),
-        d(ClampMessenger, "clamp.mass_messenger", Q::Mass, "Dropper clamp mass on the messenger wire (-1: the preset's)"),
-        d(SteadyArmMass, "steady_arm.mass", Q::Mass, "Steady arm mass on the contact wire at a support (-1: the preset's)"),
-        d(SteadyArmStiffness, "steady_arm.stiffness", Q::TranslationalStiffness, "Vertical steady arm stiffness (-1: the preset's)"),
-        d(MessengerSupportStiffness, "messenger_support.stiffness", Q::TranslationalStiffness, "Vertical messenger support stiffness (-1: the preset's)"),
-        d(Alpha, "damping.alpha", Q::Rate, "Rayleigh damping, mass-proportional coefficient (-1: the preset's; 0.0125 1/s)"),
-        d(Beta, "damping.beta", Q::Time, "Rayleigh damping, stiffness-proportional coefficient (-1: the preset's; 1e-4 s)"),
-        d(ElementLength, "catenary.element_length", Q::Length, "Largest finite-element length (-1: the preset's; 1 m)"),
-        di(FirstSpan, "stats.first_span", "First evaluated span, 1-based (-1: the preset's; 5)"),
-        di(LastSpan, "stats.last_span", "Last evaluated span, 1-based (-1: the preset's; 6)"),
-        di(Stages, "pantograph.masses", "Number of pantograph masses, 2 or 3 (-1: the preset's)"),
-        d(M1, "pantograph.m1", Q::Mass, "Pan-head mass (-1: the preset's)"),
-        d(K1, "pantograph.k1", Q::TranslationalStiffness, "Stiffness between the head and the next mass (-1: the preset's)"),
-        d(C1, "pantograph.c1", Q::TranslationalDamping, "Damping between the head and the next mass (-1: the preset's)"),
-        d(M2, "pantograph.m2", Q::Mass, "Second mass: the frame (2 masses) or the upper frame (3 masses) (-1: the preset's)"),
-        d(K2, "pantograph.k2", Q::TranslationalStiffness, "Stiffness below the second mass (to the roof for 2 masses) (-1: the preset's)"),
-        d(C2, "pantograph.c2", Q::TranslationalDamping, "Damping below the second mass (-1: the preset's)"),
-        d(M3, "pantograph.m3", Q::Mass, "Lower frame mass (3 masses only) (-1: the preset's)"),
-        d(K3, "pantograph.k3", Q::TranslationalStiffness, "Lower frame to roof stiffness (3 masses only) (-1: the preset's)"),
-        d(C3, "pantograph.c3", Q::TranslationalDamping, "Lower frame to roof damping (3 masses only) (-1: the preset's)"),
-        d(StaticUplift, "pantograph.static_uplift", Q::Force, "Static uplift force on the lowest frame (-1: the preset's; 120 N / 70 N)"),
-        Variable::real(AeroCoefficient, "pantograph.aero_coefficient", FROM_PRESET).parameter().describe("Aerodynamic uplift c V^2 on the lowest frame, in N.s2/m2 (negative: the preset's; 0 / 0.012571)"),
+        Variable::string(Preset, "preset", "EN50318-2002").parameter().describe("Reference set of the catenary and pantograph values: EN50318-2002 (EN 50318:2002 reference model) or EN50318-2018-simple (simple AC catenary and three-mass pantograph of EN 50318:2018 = the 2015 PantoCat benchmark); catenary.file and pantograph.file replace its line and pantograph; each value below overrides them when set"),
+        di(Spans, "catenary.spans", "Number of spans (-1: the line's; 10 in both presets); other counts repeat the line's spans and supports"),
+        d(SpanLength, "catenary.span_length", Q::Length, "Length of every span (-1: the line's; 60 m / 55 m)"),
+        d(CwMass, "contact_wire.mass_per_length", Q::MassPerLength, "Contact wire mass per length (-1: the line's; 1.35 kg/m)"),
+        d(CwTension, "contact_wire.tension", Q::Force, "Contact wire tension (-1: the line's; 20 kN / 22 kN)"),
+        d(CwEa, "contact_wire.EA", Q::Force, "Contact wire axial stiffness (-1: the line's)"),
+        d(CwEi, "contact_wire.EI", Q::BendingStiffness, "Contact wire bending stiffness (-1: the line's; 195 N.m2)"),
+        d(MwMass, "messenger_wire.mass_per_length", Q::MassPerLength, "Messenger wire mass per length (-1: the line's; 1.07 / 1.08 kg/m)"),
+        d(MwTension, "messenger_wire.tension", Q::Force, "Messenger wire tension (-1: the line's; 16 kN)"),
+        d(MwEa, "messenger_wire.EA", Q::Force, "Messenger wire axial stiffness (-1: the line's)"),
+        d(MwEi, "messenger_wire.EI", Q::BendingStiffness, "Messenger wire bending stiffness (-1: the line's; 131.7 N.m2)"),
+        d(Encumbrance, "catenary.encumbrance", Q::Length, "System height at every support (-1: the line's; 1.2 m)"),
+        d(CwHeight, "catenary.contact_wire_height", Q::Length, "Contact wire height at the supports (-1: the line's; 5.3 m)"),
+        d(Presag, "catenary.presag", Q::Length, "Largest contact wire pre-sag of every span, mid-way between its outer droppers (-1: the line's; 0 / 55 mm)"),
+        Variable::string(Droppers, "catenary.droppers", "").parameter().describe("Dropper positions in every span from its first support, increasing, comma-separated, in m (empty: the line's)"),
+        d(DropperMass, "dropper.mass_per_length", Q::MassPerLength, "Dropper mass per length (-1: the line's)"),
+        d(DropperStiffness, "dropper.stiffness", Q::TranslationalStiffness, "Dropper stiffness in tension, none in compression (-1: the line's)"),
+        d(DropperEa, "dropper.EA", Q::Force, "Dropper axial stiffness; when positive a dropper of length l has EA/l instead of dropper.stiffness; 0: use dropper.stiffness (-1: the line's)"),
+        d(ClampContact, "clamp.mass_contact", Q::Mass, "Dropper clamp mass on the contact wire (-1: the line's)"),
+        d(ClampMessenger, "clamp.mass_messenger", Q::Mass, "Dropper clamp mass on the messenger wire (-1: the line's)"),
+        d(SteadyArmMass, "steady_arm.mass", Q::Mass, "Steady arm mass on the contact wire at a support (-1: the line's)"),
+        d(SteadyArmStiffness, "steady_arm.stiffness", Q::TranslationalStiffness, "Vertical steady arm stiffness (-1: the line's)"),
+        d(MessengerSupportStiffness, "messenger_support.stiffness", Q::TranslationalStiffness, "Vertical messenger support stiffness (-1: the line's)"),
+        d(Alpha, "damping.alpha", Q::Rate, "Rayleigh damping, mass-proportional coefficient (-1: the line's; 0.0125 1/s)"),
+        d(Beta, "damping.beta", Q::Time, "Rayleigh damping, stiffness-proportional coefficient (-1: the line's; 1e-4 s)"),
+        d(ElementLength, "catenary.element_length", Q::Length, "Largest finite-element length (-1: the line's; 1 m)"),
+        di(FirstSpan, "stats.first_span", "First evaluated span, 1-based (-1: the line's; 5)"),
+        di(LastSpan, "stats.last_span", "Last evaluated span, 1-based (-1: the line's; 6)"),
+        di(Stages, "pantograph.masses", "Number of pantograph masses, 1 to 3 (-1: the pantograph's; more through pantograph.file)"),
+        d(M1, "pantograph.m1", Q::Mass, "Pan-head mass (-1: the pantograph's)"),
+        d(K1, "pantograph.k1", Q::TranslationalStiffness, "Stiffness between the head and the next mass (-1: the pantograph's)"),
+        d(C1, "pantograph.c1", Q::TranslationalDamping, "Damping between the head and the next mass (-1: the pantograph's)"),
+        d(M2, "pantograph.m2", Q::Mass, "Second mass: the frame (2 masses) or the upper frame (3 masses) (-1: the pantograph's)"),
+        d(K2, "pantograph.k2", Q::TranslationalStiffness, "Stiffness below the second mass (to the roof for 2 masses) (-1: the pantograph's)"),
+        d(C2, "pantograph.c2", Q::TranslationalDamping, "Damping below the second mass (-1: the pantograph's)"),
+        d(M3, "pantograph.m3", Q::Mass, "Lower frame mass (3 masses only) (-1: the pantograph's)"),
+        d(K3, "pantograph.k3", Q::TranslationalStiffness, "Lower frame to roof stiffness (3 masses only) (-1: the pantograph's)"),
+        d(C3, "pantograph.c3", Q::TranslationalDamping, "Lower frame to roof damping (3 masses only) (-1: the pantograph's)"),
+        d(StaticUplift, "pantograph.static_uplift", Q::Force, "Static uplift force on the lowest frame (-1: the pantograph's; 120 N / 70 N)"),
+        Variable::real(AeroCoefficient, "pantograph.aero_coefficient", FROM_PRESET).parameter().describe("Aerodynamic uplift c V^2 on the lowest frame, in N.s2/m2 (negative: the pantograph's; 0 / 0.012571)"),
         Variable::real(ContactStiffness, "contact.stiffness", 50_000.0).parameter().quantity(Q::TranslationalStiffness).min(1.0).describe("Penalty stiffness of the elastic contact formulation (EN 50318: 50 kN/m)"),
         Variable::string(Formulation, "contact.formulation", "ECF").parameter().describe("ECF: penalty contact, loss of contact allowed; CCF: Lagrange multiplier, no separation"),
         Variable::real(StartPosition, "pantograph.start_position", 0.0).parameter().quantity(Q::Length).min(0.0).describe("Position of the contact point along the catenary at the start (0: the first support)"),
@@ -233,6 +236,8 @@ fn variables() -> Vec<Variable> {
         out(StatsSupportUplift, "stats.support_uplift_max", Q::Length, "Largest uplift of the contact wire at a support of the evaluated spans"),
         Variable::real(RhoInf, "solver.rho_inf", AUTO_RHO_INF).parameter().min(AUTO_RHO_INF).max(1.0).describe("Spectral radius at infinite frequency of the generalised-alpha integrator of catenary and pantograph: 1 is the trapezoidal rule (no numerical damping), below 1 damps the highest frequencies; -1: 1 for ECF, 0 for CCF (whose multiplier needs damping)"),
         Variable::string(Wires, "catenary.wires", "linearised").parameter().describe("linearised: wires linearised about the static state, droppers (tension-only) and contact exact, one solve per step; exact: the wires' geometrically exact elastic forces by modified Newton (about 4 times slower, same EN 50318 statistics within 1 N)"),
+        Variable::string(CatenaryFile, "catenary.file", "").parameter().describe("Line file (JSON): an absolute path or a file in the FMU's resources (lines/EN50318-2002.json, lines/EN50318-2018-simple.json: the presets' lines); empty: the preset's line. The catenary parameters above override it when set"),
+        Variable::string(PantographFile, "pantograph.file", "").parameter().describe("Pantograph file (JSON, 1 to 8 lumped masses): an absolute path or a file in the FMU's resources (pantographs/EN50318-2002.json, pantographs/EN50318-2018.json: the presets' pantographs); empty: the preset's. The pantograph parameters above override it when set"),
     ]
 }
 
@@ -290,23 +295,35 @@ impl Clone for Run {
     }
 }
 
-/// The catenary and pantograph designs: the preset, overridden by every design
-/// parameter that is set (not negative).
-pub fn designs(values: &Values) -> Result<(CatenaryDesign, PantographDesign), String> {
+/// The catenary and pantograph designs: the preset's, or the line and pantograph
+/// files (a relative path is in `resources`), overridden by every design parameter
+/// that is set (not negative).
+pub fn designs(values: &Values, resources: &Path) -> Result<(CatenaryDesign, PantographDesign), String> {
     let preset = Preset::from_name(values.string(V::Preset))?;
-    let mut c = preset.catenary();
-    let mut p = preset.pantograph();
+    let file = |v: V| Some(values.string(v).trim()).filter(|f| !f.is_empty()).map(|f| super::resolve_resource(resources, f));
+    let mut c = match file(V::CatenaryFile) {
+        Some(path) => CatenaryDesign::read(&path).map_err(|e| format!("catenary.file: {e}"))?,
+        None => preset.catenary(),
+    };
+    let mut p = match file(V::PantographFile) {
+        Some(path) => PantographDesign::read(&path).map_err(|e| format!("pantograph.file: {e}"))?,
+        None => preset.pantograph(),
+    };
     let set = |v: V, target: &mut f64| {
         let x = values.real(v);
         if x >= 0.0 {
             *target = x;
         }
     };
+    // Applied to every span or support; -1 (or any negative value) keeps the line's.
+    let given = |v: V| Some(values.real(v)).filter(|x| *x >= 0.0);
     let spans = values.integer(V::Spans);
     if spans >= 0 {
-        c.spans = spans as usize;
+        c.set_span_count(spans as usize);
     }
-    set(V::SpanLength, &mut c.span_length);
+    if let Some(l) = given(V::SpanLength) {
+        c.set_span_length(l);
+    }
     set(V::CwMass, &mut c.contact_wire.mass_per_length);
     set(V::CwTension, &mut c.contact_wire.tension);
     set(V::CwEa, &mut c.contact_wire.ea);
@@ -315,15 +332,24 @@ pub fn designs(values: &Values) -> Result<(CatenaryDesign, PantographDesign), St
     set(V::MwTension, &mut c.messenger_wire.tension);
     set(V::MwEa, &mut c.messenger_wire.ea);
     set(V::MwEi, &mut c.messenger_wire.ei);
-    set(V::Encumbrance, &mut c.encumbrance);
+    if let Some(e) = given(V::Encumbrance) {
+        c.set_encumbrance(e);
+    }
     set(V::CwHeight, &mut c.contact_wire_height);
-    set(V::Presag, &mut c.presag);
+    if let Some(p) = given(V::Presag) {
+        c.set_presag(p);
+    }
     let droppers = values.string(V::Droppers).trim();
     if !droppers.is_empty() {
-        c.droppers = droppers
+        let positions: Vec<f64> = droppers
             .split(',')
             .map(|s| s.trim().parse::<f64>().map_err(|_| format!("catenary.droppers: \"{}\" is not a number", s.trim())))
             .collect::<Result<_, _>>()?;
+        // Bounded before it reaches every span.
+        if positions.len() > crate::catenary::design::MAX_DROPPERS_PER_SPAN {
+            return Err(format!("catenary.droppers: {} droppers, more than {} per span", positions.len(), crate::catenary::design::MAX_DROPPERS_PER_SPAN));
+        }
+        c.set_droppers(&positions);
     }
     set(V::DropperMass, &mut c.dropper_mass_per_length);
     set(V::DropperStiffness, &mut c.dropper_stiffness);
@@ -351,19 +377,19 @@ pub fn designs(values: &Values) -> Result<(CatenaryDesign, PantographDesign), St
     let stages = values.integer(V::Stages);
     if stages >= 0 {
         let n = stages as usize;
-        if !(2..=3).contains(&n) {
-            return Err(format!("pantograph.masses must be 2 or 3 (got {n})"));
+        if !(1..=3).contains(&n) {
+            return Err(format!("pantograph.masses must be 1 to 3 (got {n}; more masses through pantograph.file)"));
         }
         p.stages.resize(n, Stage { mass: FROM_PRESET, stiffness: FROM_PRESET, damping: FROM_PRESET });
     }
+    // The parameters reach the first three masses.
     let triples = [(V::M1, V::K1, V::C1), (V::M2, V::K2, V::C2), (V::M3, V::K3, V::C3)];
-    for (i, s) in p.stages.iter_mut().enumerate() {
-        let (m, k, cc) = triples[i];
+    for (i, (s, (m, k, cc))) in p.stages.iter_mut().zip(triples).enumerate() {
         set(m, &mut s.mass);
         set(k, &mut s.stiffness);
         set(cc, &mut s.damping);
         if s.mass < 0.0 || s.stiffness < 0.0 || s.damping < 0.0 {
-            return Err(format!("pantograph stage {} is not in the preset: set pantograph.m{0}, k{0}, c{0}", i + 1));
+            return Err(format!("pantograph stage {} is not in the pantograph: set pantograph.m{0}, k{0}, c{0}", i + 1));
         }
     }
     set(V::StaticUplift, &mut p.static_uplift);
@@ -424,8 +450,8 @@ impl ContactWire for AncfLine {
 }
 
 impl Run {
-    fn new(values: &Values) -> Result<Run, String> {
-        let (catenary, pdesign) = designs(values)?;
+    fn new(values: &Values, resources: &Path) -> Result<Run, String> {
+        let (catenary, pdesign) = designs(values, resources)?;
         let h = values.real(V::Step);
         let formulation = Formulation::from_name(values.string(V::Formulation))?;
         let contact_stiffness = values.real(V::ContactStiffness);
@@ -565,7 +591,7 @@ impl Model for PantographCatenary {
             variables: variables(),
             default_experiment: DefaultExperiment { start_time: 0.0, stop_time: 8.0, tolerance: 1e-6, step_size: 2e-3 },
             documentation: DOCUMENTATION,
-            resources: vec![],
+            resources: Preset::ALL.iter().flat_map(|p| p.files()).collect(),
             capabilities: railfmu_fmi::Capabilities::default(),
         }
     }
@@ -574,8 +600,8 @@ impl Model for PantographCatenary {
         PantographCatenary { run: None }
     }
 
-    fn initialize(&mut self, _ctx: &Context, values: &mut Values) -> Result<(), String> {
-        let run = Run::new(values)?;
+    fn initialize(&mut self, ctx: &Context, values: &mut Values) -> Result<(), String> {
+        let run = Run::new(values, &ctx.resources)?;
         values.set_real(V::LineLength, run.line.length());
         values.set_real(V::WaveSpeed, run.catenary.contact_wire.wave_speed());
         self.run = Some(run);
@@ -658,13 +684,13 @@ impl Model for PantographCatenary {
         }
     }
 
-    fn read_state(&mut self, r: &mut StateReader, _ctx: &Context, values: &Values) -> Result<(), String> {
+    fn read_state(&mut self, r: &mut StateReader, ctx: &Context, values: &Values) -> Result<(), String> {
         if !r.bool()? {
             self.run = None;
             return Ok(());
         }
         // Rebuild from the restored parameters, then overwrite the dynamic state.
-        let mut run = Run::new(values)?;
+        let mut run = Run::new(values, &ctx.resources)?;
         let mut head = [0.0; 2];
         r.f64s_into(&mut head)?;
         run.x = head[0];
@@ -703,22 +729,22 @@ mod tests {
     #[test]
     fn declaration_is_consistent() {
         PantographCatenary::info().validate().unwrap();
-        assert_eq!(variables().len(), V::Wires as usize + 1);
+        assert_eq!(variables().len(), V::PantographFile as usize + 1);
     }
 
     #[test]
     fn presets_and_overrides() {
         let mut v = start_values();
-        let (c, p) = designs(&v).unwrap();
+        let (c, p) = designs(&v, Path::new(".")).unwrap();
         assert_eq!(c, Preset::En50318_2002.catenary());
         assert_eq!(p, Preset::En50318_2002.pantograph());
         v.put(V::Preset as u32, Value::String("EN50318-2018-simple".into()));
         v.set_real(V::CwTension, 25_000.0);
         v.put(V::Droppers as u32, Value::String("5, 27.5, 50".into()));
-        let (c, p) = designs(&v).unwrap();
+        let (c, p) = designs(&v, Path::new(".")).unwrap();
         assert_eq!(c.contact_wire.tension, 25_000.0);
-        assert_eq!(c.span_length, 55.0);
-        assert_eq!(c.droppers, vec![5.0, 27.5, 50.0]);
+        assert_eq!(c.spans[7].length, 55.0);
+        assert_eq!(c.spans[7].droppers, vec![5.0, 27.5, 50.0]);
         assert_eq!(p.stages.len(), 3);
     }
 
@@ -739,6 +765,38 @@ mod tests {
         assert!(err(&|v| v.set_real(V::Speed, -1.0)).contains("negative"));
         assert!(err(&|v| v.put(V::Formulation as u32, Value::String("XYZ".into()))).contains("ECF, CCF"));
         assert!(err(&|v| v.set_real(V::StartPosition, 1000.0)).contains("not on the catenary"));
+    }
+
+    /// The presets' shipped files give the presets; a bad file fails the
+    /// initialisation with the parameter, the file, the key and the reason.
+    #[test]
+    fn line_and_pantograph_files() {
+        let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("src/catenary");
+        let mut v = start_values();
+        v.put(V::Preset as u32, Value::String("EN50318-2002".into()));
+        v.put(V::CatenaryFile as u32, Value::String("lines/EN50318-2018-simple.json".into()));
+        v.put(V::PantographFile as u32, Value::String("pantographs/EN50318-2018.json".into()));
+        let (c, p) = designs(&v, &dir).unwrap();
+        assert_eq!((c, p), (Preset::En50318_2018Simple.catenary(), Preset::En50318_2018Simple.pantograph()));
+        let tmp = std::env::temp_dir().join(format!("railfmu-line-{}.json", std::process::id()));
+        std::fs::write(&tmp, crate::catenary::design::LINE_2002.1.replace("\"tension\": 20000.0", "\"tension\": 20000.0, \"tensoin\": 1")).unwrap();
+        let mut v = start_values();
+        v.put(V::CatenaryFile as u32, Value::String(tmp.display().to_string()));
+        let mut m = PantographCatenary::new();
+        let ctx = Context { resources: dir.clone(), tolerance: None, start_time: 0.0, stop_time: None };
+        let e = m.initialize(&ctx, &mut v).unwrap_err();
+        assert!(e.starts_with("catenary.file: ") && e.contains(&tmp.display().to_string()) && e.contains("unknown field `tensoin`"), "{e}");
+        std::fs::remove_file(&tmp).unwrap();
+        v.put(V::CatenaryFile as u32, Value::String("lines/none.json".into()));
+        let e = m.initialize(&ctx, &mut v).unwrap_err();
+        assert!(e.contains("lines/none.json"), "{e}");
+        // The parameters reach the first three masses of a longer pantograph.
+        let mut v = start_values();
+        v.set_real(V::M1, 9.0);
+        v.put(V::Stages as u32, Value::Integer(1));
+        v.set_real(V::K1, 80.0);
+        let (_, p) = designs(&v, &dir).unwrap();
+        assert_eq!((p.stages.len(), p.stages[0].mass, p.stages[0].stiffness), (1, 9.0, 80.0));
     }
 
     #[test]
