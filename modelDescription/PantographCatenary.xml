@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="PantographCatenary" guid="{d1f5c9b3-8388-8826-0a8e-f115ca68076d}" description="Pantograph running under an overhead contact line: ANCF contact and messenger wires with droppers, lumped-mass pantograph, penalty or constraint contact, EN 50318 contact-force statistics" author="railfmu" version="0.1.0" generationTool="railfmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="PantographCatenary" guid="{ab15619e-b813-e1c3-5628-5c1f801d3f25}" description="Pantograph running under an overhead contact line: ANCF contact and messenger wires with droppers, lumped-mass pantograph, penalty or constraint contact, EN 50318 contact-force statistics" author="railfmu" version="0.1.0" generationTool="railfmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="PantographCatenary" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -104,163 +104,163 @@
       <Real declaredType="Length" unit="m" displayUnit="mm" min="-0.5" max="0.5" start="0"/>
     </ScalarVariable>
     <!-- index 4 -->
-    <ScalarVariable name="preset" valueReference="3" description="Reference set of the catenary and pantograph values: EN50318-2002 (EN 50318:2002 reference model) or EN50318-2018-simple (simple AC catenary and three-mass pantograph of EN 50318:2018 = the 2015 PantoCat benchmark); each value below overrides it when set" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="preset" valueReference="3" description="Reference set of the catenary and pantograph values: EN50318-2002 (EN 50318:2002 reference model) or EN50318-2018-simple (simple AC catenary and three-mass pantograph of EN 50318:2018 = the 2015 PantoCat benchmark); catenary.file and pantograph.file replace its line and pantograph; each value below overrides them when set" causality="parameter" variability="fixed" initial="exact">
       <String start="EN50318-2002"/>
     </ScalarVariable>
     <!-- index 5 -->
-    <ScalarVariable name="catenary.spans" valueReference="4" description="Number of spans (-1: the preset&apos;s; 10 in both presets)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="catenary.spans" valueReference="4" description="Number of spans (-1: the line&apos;s; 10 in both presets); other counts repeat the line&apos;s spans and supports" causality="parameter" variability="fixed" initial="exact">
       <Integer start="-1"/>
     </ScalarVariable>
     <!-- index 6 -->
-    <ScalarVariable name="catenary.span_length" valueReference="5" description="Span length (-1: the preset&apos;s; 60 m / 55 m)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="catenary.span_length" valueReference="5" description="Length of every span (-1: the line&apos;s; 60 m / 55 m)" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Length" unit="m" displayUnit="mm" min="-1" start="-1"/>
     </ScalarVariable>
     <!-- index 7 -->
-    <ScalarVariable name="contact_wire.mass_per_length" valueReference="6" description="Contact wire mass per length (-1: the preset&apos;s; 1.35 kg/m)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="contact_wire.mass_per_length" valueReference="6" description="Contact wire mass per length (-1: the line&apos;s; 1.35 kg/m)" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="MassPerLength" unit="kg/m" min="-1" start="-1"/>
     </ScalarVariable>
     <!-- index 8 -->
-    <ScalarVariable name="contact_wire.tension" valueReference="7" description="Contact wire tension (-1: the preset&apos;s; 20 kN / 22 kN)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="contact_wire.tension" valueReference="7" description="Contact wire tension (-1: the line&apos;s; 20 kN / 22 kN)" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Force" unit="N" displayUnit="kN" min="-1" start="-1"/>
     </ScalarVariable>
     <!-- index 9 -->
-    <ScalarVariable name="contact_wire.EA" valueReference="8" description="Contact wire axial stiffness (-1: the preset&apos;s)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="contact_wire.EA" valueReference="8" description="Contact wire axial stiffness (-1: the line&apos;s)" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Force" unit="N" displayUnit="kN" min="-1" start="-1"/>
     </ScalarVariable>
     <!-- index 10 -->
-    <ScalarVariable name="contact_wire.EI" valueReference="9" description="Contact wire bending stiffness (-1: the preset&apos;s; 195 N.m2)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="contact_wire.EI" valueReference="9" description="Contact wire bending stiffness (-1: the line&apos;s; 195 N.m2)" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="BendingStiffness" unit="N.m2" min="-1" start="-1"/>
     </ScalarVariable>
     <!-- index 11 -->
-    <ScalarVariable name="messenger_wire.mass_per_length" valueReference="10" description="Messenger wire mass per length (-1: the preset&apos;s; 1.07 / 1.08 kg/m)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="messenger_wire.mass_per_length" valueReference="10" description="Messenger wire mass per length (-1: the line&apos;s; 1.07 / 1.08 kg/m)" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="MassPerLength" unit="kg/m" min="-1" start="-1"/>
     </ScalarVariable>
     <!-- index 12 -->
-    <ScalarVariable name="messenger_wire.tension" valueReference="11" description="Messenger wire tension (-1: the preset&apos;s; 16 kN)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="messenger_wire.tension" valueReference="11" description="Messenger wire tension (-1: the line&apos;s; 16 kN)" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Force" unit="N" displayUnit="kN" min="-1" start="-1"/>
     </ScalarVariable>
     <!-- index 13 -->
-    <ScalarVariable name="messenger_wire.EA" valueReference="12" description="Messenger wire axial stiffness (-1: the preset&apos;s)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="messenger_wire.EA" valueReference="12" description="Messenger wire axial stiffness (-1: the line&apos;s)" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Force" unit="N" displayUnit="kN" min="-1" start="-1"/>
     </ScalarVariable>
     <!-- index 14 -->
-    <ScalarVariable name="messenger_wire.EI" valueReference="13" description="Messenger wire bending stiffness (-1: the preset&apos;s; 131.7 N.m2)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="messenger_wire.EI" valueReference="13" description="Messenger wire bending stiffness (-1: the line&apos;s; 131.7 N.m2)" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="BendingStiffness" unit="N.m2" min="-1" start="-1"/>
     </ScalarVariable>
     <!-- index 15 -->
-    <ScalarVariable name="catenary.encumbrance" valueReference="14" description="System height at the supports (-1: the preset&apos;s; 1.2 m)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="catenary.encumbrance" valueReference="14" description="System height at every support (-1: the line&apos;s; 1.2 m)" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Length" unit="m" displayUnit="mm" min="-1" start="-1"/>
     </ScalarVariable>
     <!-- index 16 -->
-    <ScalarVariable name="catenary.contact_wire_height" valueReference="15" description="Contact wire height at the supports (-1: the preset&apos;s; 5.3 m)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="catenary.contact_wire_height" valueReference="15" description="Contact wire height at the supports (-1: the line&apos;s; 5.3 m)" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Length" unit="m" displayUnit="mm" min="-1" start="-1"/>
     </ScalarVariable>
     <!-- index 17 -->
-    <ScalarVariable name="catenary.presag" valueReference="16" description="Largest contact wire pre-sag, mid-way between the outer droppers (-1: the preset&apos;s; 0 / 55 mm)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="catenary.presag" valueReference="16" description="Largest contact wire pre-sag of every span, mid-way between its outer droppers (-1: the line&apos;s; 0 / 55 mm)" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Length" unit="m" displayUnit="mm" min="-1" start="-1"/>
     </ScalarVariable>
     <!-- index 18 -->
-    <ScalarVariable name="catenary.droppers" valueReference="17" description="Dropper positions from the span&apos;s first support, increasing, comma-separated, in m (empty: the preset&apos;s)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="catenary.droppers" valueReference="17" description="Dropper positions in every span from its first support, increasing, comma-separated, in m (empty: the line&apos;s)" causality="parameter" variability="fixed" initial="exact">
       <String start=""/>
     </ScalarVariable>
     <!-- index 19 -->
-    <ScalarVariable name="dropper.mass_per_length" valueReference="18" description="Dropper mass per length (-1: the preset&apos;s)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="dropper.mass_per_length" valueReference="18" description="Dropper mass per length (-1: the line&apos;s)" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="MassPerLength" unit="kg/m" min="-1" start="-1"/>
     </ScalarVariable>
     <!-- index 20 -->
-    <ScalarVariable name="dropper.stiffness" valueReference="19" description="Dropper stiffness in tension, none in compression (-1: the preset&apos;s)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="dropper.stiffness" valueReference="19" description="Dropper stiffness in tension, none in compression (-1: the line&apos;s)" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="TranslationalStiffness" unit="N/m" displayUnit="kN/mm" min="-1" start="-1"/>
     </ScalarVariable>
     <!-- index 21 -->
-    <ScalarVariable name="dropper.EA" valueReference="20" description="Dropper axial stiffness; when positive a dropper of length l has EA/l instead of dropper.stiffness; 0: use dropper.stiffness (-1: the preset&apos;s)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="dropper.EA" valueReference="20" description="Dropper axial stiffness; when positive a dropper of length l has EA/l instead of dropper.stiffness; 0: use dropper.stiffness (-1: the line&apos;s)" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Force" unit="N" displayUnit="kN" min="-1" start="-1"/>
     </ScalarVariable>
     <!-- index 22 -->
-    <ScalarVariable name="clamp.mass_contact" valueReference="21" description="Dropper clamp mass on the contact wire (-1: the preset&apos;s)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="clamp.mass_contact" valueReference="21" description="Dropper clamp mass on the contact wire (-1: the line&apos;s)" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Mass" unit="kg" min="-1" start="-1"/>
     </ScalarVariable>
     <!-- index 23 -->
-    <ScalarVariable name="clamp.mass_messenger" valueReference="22" description="Dropper clamp mass on the messenger wire (-1: the preset&apos;s)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="clamp.mass_messenger" valueReference="22" description="Dropper clamp mass on the messenger wire (-1: the line&apos;s)" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Mass" unit="kg" min="-1" start="-1"/>
     </ScalarVariable>
     <!-- index 24 -->
-    <ScalarVariable name="steady_arm.mass" valueReference="23" description="Steady arm mass on the contact wire at a support (-1: the preset&apos;s)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="steady_arm.mass" valueReference="23" description="Steady arm mass on the contact wire at a support (-1: the line&apos;s)" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Mass" unit="kg" min="-1" start="-1"/>
     </ScalarVariable>
     <!-- index 25 -->
-    <ScalarVariable name="steady_arm.stiffness" valueReference="24" description="Vertical steady arm stiffness (-1: the preset&apos;s)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="steady_arm.stiffness" valueReference="24" description="Vertical steady arm stiffness (-1: the line&apos;s)" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="TranslationalStiffness" unit="N/m" displayUnit="kN/mm" min="-1" start="-1"/>
     </ScalarVariable>
     <!-- index 26 -->
-    <ScalarVariable name="messenger_support.stiffness" valueReference="25" description="Vertical messenger support stiffness (-1: the preset&apos;s)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="messenger_support.stiffness" valueReference="25" description="Vertical messenger support stiffness (-1: the line&apos;s)" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="TranslationalStiffness" unit="N/m" displayUnit="kN/mm" min="-1" start="-1"/>
     </ScalarVariable>
     <!-- index 27 -->
-    <ScalarVariable name="damping.alpha" valueReference="26" description="Rayleigh damping, mass-proportional coefficient (-1: the preset&apos;s; 0.0125 1/s)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="damping.alpha" valueReference="26" description="Rayleigh damping, mass-proportional coefficient (-1: the line&apos;s; 0.0125 1/s)" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Rate" unit="1/s" min="-1" start="-1"/>
     </ScalarVariable>
     <!-- index 28 -->
-    <ScalarVariable name="damping.beta" valueReference="27" description="Rayleigh damping, stiffness-proportional coefficient (-1: the preset&apos;s; 1e-4 s)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="damping.beta" valueReference="27" description="Rayleigh damping, stiffness-proportional coefficient (-1: the line&apos;s; 1e-4 s)" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Time" unit="s" min="-1" start="-1"/>
     </ScalarVariable>
     <!-- index 29 -->
-    <ScalarVariable name="catenary.element_length" valueReference="28" description="Largest finite-element length (-1: the preset&apos;s; 1 m)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="catenary.element_length" valueReference="28" description="Largest finite-element length (-1: the line&apos;s; 1 m)" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Length" unit="m" displayUnit="mm" min="-1" start="-1"/>
     </ScalarVariable>
     <!-- index 30 -->
-    <ScalarVariable name="stats.first_span" valueReference="29" description="First evaluated span, 1-based (-1: the preset&apos;s; 5)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="stats.first_span" valueReference="29" description="First evaluated span, 1-based (-1: the line&apos;s; 5)" causality="parameter" variability="fixed" initial="exact">
       <Integer start="-1"/>
     </ScalarVariable>
     <!-- index 31 -->
-    <ScalarVariable name="stats.last_span" valueReference="30" description="Last evaluated span, 1-based (-1: the preset&apos;s; 6)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="stats.last_span" valueReference="30" description="Last evaluated span, 1-based (-1: the line&apos;s; 6)" causality="parameter" variability="fixed" initial="exact">
       <Integer start="-1"/>
     </ScalarVariable>
     <!-- index 32 -->
-    <ScalarVariable name="pantograph.masses" valueReference="31" description="Number of pantograph masses, 2 or 3 (-1: the preset&apos;s)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pantograph.masses" valueReference="31" description="Number of pantograph masses, 1 to 3 (-1: the pantograph&apos;s; more through pantograph.file)" causality="parameter" variability="fixed" initial="exact">
       <Integer start="-1"/>
     </ScalarVariable>
     <!-- index 33 -->
-    <ScalarVariable name="pantograph.m1" valueReference="32" description="Pan-head mass (-1: the preset&apos;s)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pantograph.m1" valueReference="32" description="Pan-head mass (-1: the pantograph&apos;s)" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Mass" unit="kg" min="-1" start="-1"/>
     </ScalarVariable>
     <!-- index 34 -->
-    <ScalarVariable name="pantograph.k1" valueReference="33" description="Stiffness between the head and the next mass (-1: the preset&apos;s)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pantograph.k1" valueReference="33" description="Stiffness between the head and the next mass (-1: the pantograph&apos;s)" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="TranslationalStiffness" unit="N/m" displayUnit="kN/mm" min="-1" start="-1"/>
     </ScalarVariable>
     <!-- index 35 -->
-    <ScalarVariable name="pantograph.c1" valueReference="34" description="Damping between the head and the next mass (-1: the preset&apos;s)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pantograph.c1" valueReference="34" description="Damping between the head and the next mass (-1: the pantograph&apos;s)" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="TranslationalDamping" unit="N.s/m" displayUnit="kN.s/m" min="-1" start="-1"/>
     </ScalarVariable>
     <!-- index 36 -->
-    <ScalarVariable name="pantograph.m2" valueReference="35" description="Second mass: the frame (2 masses) or the upper frame (3 masses) (-1: the preset&apos;s)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pantograph.m2" valueReference="35" description="Second mass: the frame (2 masses) or the upper frame (3 masses) (-1: the pantograph&apos;s)" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Mass" unit="kg" min="-1" start="-1"/>
     </ScalarVariable>
     <!-- index 37 -->
-    <ScalarVariable name="pantograph.k2" valueReference="36" description="Stiffness below the second mass (to the roof for 2 masses) (-1: the preset&apos;s)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pantograph.k2" valueReference="36" description="Stiffness below the second mass (to the roof for 2 masses) (-1: the pantograph&apos;s)" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="TranslationalStiffness" unit="N/m" displayUnit="kN/mm" min="-1" start="-1"/>
     </ScalarVariable>
     <!-- index 38 -->
-    <ScalarVariable name="pantograph.c2" valueReference="37" description="Damping below the second mass (-1: the preset&apos;s)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pantograph.c2" valueReference="37" description="Damping below the second mass (-1: the pantograph&apos;s)" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="TranslationalDamping" unit="N.s/m" displayUnit="kN.s/m" min="-1" start="-1"/>
     </ScalarVariable>
     <!-- index 39 -->
-    <ScalarVariable name="pantograph.m3" valueReference="38" description="Lower frame mass (3 masses only) (-1: the preset&apos;s)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pantograph.m3" valueReference="38" description="Lower frame mass (3 masses only) (-1: the pantograph&apos;s)" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Mass" unit="kg" min="-1" start="-1"/>
     </ScalarVariable>
     <!-- index 40 -->
-    <ScalarVariable name="pantograph.k3" valueReference="39" description="Lower frame to roof stiffness (3 masses only) (-1: the preset&apos;s)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pantograph.k3" valueReference="39" description="Lower frame to roof stiffness (3 masses only) (-1: the pantograph&apos;s)" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="TranslationalStiffness" unit="N/m" displayUnit="kN/mm" min="-1" start="-1"/>
     </ScalarVariable>
     <!-- index 41 -->
-    <ScalarVariable name="pantograph.c3" valueReference="40" description="Lower frame to roof damping (3 masses only) (-1: the preset&apos;s)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pantograph.c3" valueReference="40" description="Lower frame to roof damping (3 masses only) (-1: the pantograph&apos;s)" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="TranslationalDamping" unit="N.s/m" displayUnit="kN.s/m" min="-1" start="-1"/>
     </ScalarVariable>
     <!-- index 42 -->
-    <ScalarVariable name="pantograph.static_uplift" valueReference="41" description="Static uplift force on the lowest frame (-1: the preset&apos;s; 120 N / 70 N)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pantograph.static_uplift" valueReference="41" description="Static uplift force on the lowest frame (-1: the pantograph&apos;s; 120 N / 70 N)" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Force" unit="N" displayUnit="kN" min="-1" start="-1"/>
     </ScalarVariable>
     <!-- index 43 -->
-    <ScalarVariable name="pantograph.aero_coefficient" valueReference="42" description="Aerodynamic uplift c V^2 on the lowest frame, in N.s2/m2 (negative: the preset&apos;s; 0 / 0.012571)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="pantograph.aero_coefficient" valueReference="42" description="Aerodynamic uplift c V^2 on the lowest frame, in N.s2/m2 (negative: the pantograph&apos;s; 0 / 0.012571)" causality="parameter" variability="fixed" initial="exact">
       <Real start="-1"/>
     </ScalarVariable>
     <!-- index 44 -->
@@ -354,6 +354,14 @@
     <!-- index 66 -->
     <ScalarVariable name="catenary.wires" valueReference="65" description="linearised: wires linearised about the static state, droppers (tension-only) and contact exact, one solve per step; exact: the wires&apos; geometrically exact elastic forces by modified Newton (about 4 times slower, same EN 50318 statistics within 1 N)" causality="parameter" variability="fixed" initial="exact">
       <String start="linearised"/>
+    </ScalarVariable>
+    <!-- index 67 -->
+    <ScalarVariable name="catenary.file" valueReference="66" description="Line file (JSON): an absolute path or a file in the FMU&apos;s resources (lines/EN50318-2002.json, lines/EN50318-2018-simple.json: the presets&apos; lines); empty: the preset&apos;s line. The catenary parameters above override it when set" causality="parameter" variability="fixed" initial="exact">
+      <String start=""/>
+    </ScalarVariable>
+    <!-- index 68 -->
+    <ScalarVariable name="pantograph.file" valueReference="67" description="Pantograph file (JSON, 1 to 8 lumped masses): an absolute path or a file in the FMU&apos;s resources (pantographs/EN50318-2002.json, pantographs/EN50318-2018.json: the presets&apos; pantographs); empty: the preset&apos;s. The pantograph parameters above override it when set" causality="parameter" variability="fixed" initial="exact">
+      <String start=""/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

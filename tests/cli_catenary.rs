@@ -54,3 +54,40 @@ fn presag_and_bad_input() {
     let (ok, _, err) = run(&["catenary", "--spans", "0"]);
     assert!(!ok && err.contains("--spans"), "{err}");
 }
+
+/// A line file of spans of different lengths: the form finding meets the design
+/// heights in every span, and the supports are reported with their stagger.
+#[test]
+fn a_line_file_of_different_spans() {
+    let text = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/src/catenary/lines/EN50318-2002.json")).unwrap();
+    let spans = r#""spans": [
+    {"length": 60.0, "droppers": [5.0, 17.0, 30.0, 43.0, 55.0], "presag": 0.0},
+    {"length": 45.0, "droppers": [4.0, 12.5, 22.5, 32.5, 41.0], "presag": 0.03},
+    {"length": 60.0, "droppers": [5.0, 17.0, 30.0, 43.0, 55.0], "presag": 0.0}
+  ],"#;
+    let start = text.find("\"spans\"").unwrap();
+    let end = text.find("\"droppers\": {").unwrap();
+    let supports = r#""supports": [{"encumbrance": 1.2, "stagger": 0.3}, {"encumbrance": 1.1, "stagger": -0.3, "count": 2}, {"encumbrance": 1.2, "stagger": 0.3}],
+  "#;
+    let line = format!("{}{spans}\n  {supports}{}", &text[..start], &text[end..]).replace("\"evaluated_spans\": [5, 6]", "\"evaluated_spans\": [1, 3]");
+    let path = std::env::temp_dir().join(format!("railfmu-cli-line-{}.json", std::process::id()));
+    std::fs::write(&path, line).unwrap();
+    let (ok, out, err) = run(&["catenary", path.to_str().unwrap()]);
+    assert!(ok, "{err}");
+    assert!(out.starts_with("# EN50318-2002: 3 spans of 60, 45, 60 m, 15 droppers"), "{out}");
+    assert!(out.contains("# support 2: x 60 m, encumbrance 1.1 m, stagger -0.3 m"), "{out}");
+    let middle = span_rows(&out, 2.0);
+    assert_eq!(middle.iter().map(|r| r[0]).collect::<Vec<_>>(), vec![64.0, 72.5, 82.5, 92.5, 101.0]);
+    // Pre-sag 30 mm mid-way between the outer droppers (82.5 m).
+    assert!((middle[2][4] - (5.3 - 0.03)).abs() < 1e-6, "{:?}", middle[2]);
+    let (ok, out, err) = run(&["catenary", path.to_str().unwrap(), "--elasticity", "--span", "2"]);
+    assert!(ok, "{err}");
+    assert!(out.contains("elasticity of span 2 (60 m to 105 m)"), "{out}");
+    assert_eq!(out.lines().filter(|l| !l.starts_with('#')).count(), 1 + 91);
+    std::fs::write(&path, "{\"name\": \"broken\", \"spans\": [}").unwrap();
+    let (ok, _, err) = run(&["catenary", path.to_str().unwrap()]);
+    assert!(!ok && err.contains(path.to_str().unwrap()) && err.contains("line 1"), "{err}");
+    let (ok, _, err) = run(&["catenary", path.to_str().unwrap(), "--preset", "EN50318-2002"]);
+    assert!(!ok && err.contains("not both"), "{err}");
+    std::fs::remove_file(&path).unwrap();
+}

@@ -372,7 +372,7 @@ impl CatenaryDesign {
     /// the value by its key in the line file (`spans[2].length`).
     pub fn validate(&self) -> Result<(), DesignError> {
         if self.spans.is_empty() || self.spans.len() > MAX_SPANS {
-            return Err(DesignError(format!("spans: a line has 1 to {MAX_SPANS} spans (got {})", self.spans.len())));
+            return Err(DesignError(format!("spans must be at least 1 and at most {MAX_SPANS} (got {})", self.spans.len())));
         }
         if self.supports.len() != self.spans.len() + 1 {
             return Err(DesignError(format!(

@@ -83,6 +83,10 @@ def run(fmu, values: dict, step: float = 0.1) -> str:
     ({"pantograph.start_position": 700.0}, "not on the catenary"),
     ({"catenary.wires": "rigid"}, "linearised, exact"),
     ({"solver.rho_inf": 1.5}, "solver.rho_inf"),
+    ({"catenary.file": "lines/none.json"}, "catenary.file: "),
+    # A pantograph file is no line file: the message names the file and the key.
+    ({"catenary.file": "pantographs/EN50318-2002.json"}, "EN50318-2002.json: unknown field `masses`"),
+    ({"pantograph.file": "lines/EN50318-2002.json"}, "pantograph.file: "),
 ])
 def test_bad_input_is_a_clear_error(fmu, values, expect):
     out = run(fmu, values)
