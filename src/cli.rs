@@ -254,7 +254,7 @@ pub fn catenary(args: &[String]) -> Result<String, String> {
         if !(s >= 1.0 && s.fract() == 0.0) {
             return Err(format!("--spans needs a whole number of at least 1, got {s}"));
         }
-        design.set_span_count(s as usize);
+        design.set_span_count(s as usize)?;
         design.evaluated_spans = 0..design.span_count();
     }
     let cat = Catenary::new(&design, Options::default()).map_err(|e| e.to_string())?;

@@ -211,6 +211,9 @@ fn non_negative(name: &str, v: f64) -> Result<(), DesignError> {
 pub const MAX_SPANS: usize = 200;
 pub const MAX_DROPPERS_PER_SPAN: usize = 64;
 pub const MAX_STATIONS: usize = 50_000;
+/// Longest span accepted [m]: real spans are up to about 80 m; this bounds the
+/// line's length, which the FMU samples every 0.5 m.
+pub const MAX_SPAN_LENGTH: f64 = 500.0;
 /// Largest stagger accepted [m]: wider than the working width of any pan head
 /// (EN 50367: 1600 mm and 1950 mm heads, half widths 0.8 and 0.975 m); a larger
 /// value is a unit mistake (mm for m).
@@ -337,15 +340,20 @@ impl CatenaryDesign {
 
     /// Repeats or truncates the spans to `count`: span `i` becomes the old span
     /// `i mod n`, support `i` the old support `i` where there is one, else support
-    /// `i mod n` (so that a periodic line stays periodic).
-    pub fn set_span_count(&mut self, count: usize) {
+    /// `i mod n` (so that a periodic line stays periodic). More than [`MAX_SPANS`]
+    /// is an error, before anything is allocated.
+    pub fn set_span_count(&mut self, count: usize) -> Result<(), DesignError> {
+        if count > MAX_SPANS {
+            return Err(DesignError(format!("spans must be at least 1 and at most {MAX_SPANS} (got {count})")));
+        }
         let n = self.spans.len();
         if n == 0 {
-            return;
+            return Ok(());
         }
         let (spans, supports) = (self.spans.clone(), self.supports.clone());
         self.spans = (0..count).map(|i| spans[i % n].clone()).collect();
         self.supports = (0..=count).map(|i| supports.get(i).unwrap_or(&supports[i % n]).clone()).collect();
+        Ok(())
     }
 
     /// Sets the length of every span [m].
@@ -401,6 +409,9 @@ impl CatenaryDesign {
         for (i, s) in self.spans.iter().enumerate() {
             let key = format!("spans[{i}]");
             positive(&format!("{key}.length"), s.length)?;
+            if s.length > MAX_SPAN_LENGTH {
+                return Err(DesignError(format!("{key}.length = {} m: longer than {MAX_SPAN_LENGTH} m, which no contact line spans", s.length)));
+            }
             non_negative(&format!("{key}.presag"), s.presag)?;
             if s.droppers.is_empty() || s.droppers.len() > MAX_DROPPERS_PER_SPAN {
                 return Err(DesignError(format!(
@@ -730,7 +741,9 @@ mod tests {
             f(&mut c);
             c.validate().unwrap_err().0
         };
-        assert!(err(&|c| c.set_span_count(0)).contains("spans"));
+        assert!(err(&|c| c.set_span_count(0).unwrap()).contains("spans"));
+        assert!(err(&|c| c.spans[0].length = 600.0).contains("longer than 500 m"));
+        assert!(ok.clone().set_span_count(1_000_000_000).unwrap_err().0.contains("at most 200"));
         assert!(err(&|c| c.set_droppers(&[5.0, 70.0])).contains("outside the span"));
         assert!(err(&|c| c.set_droppers(&[10.0, 5.0])).contains("must increase"));
         assert!(err(&|c| c.set_droppers(&[])).contains("at least one dropper"));
@@ -755,7 +768,7 @@ mod tests {
     #[test]
     fn spans_of_different_lengths() {
         let mut c = en50318_2018_simple_catenary();
-        c.set_span_count(3);
+        c.set_span_count(3).unwrap();
         c.spans[1].length = 45.0;
         c.spans[1].droppers = vec![5.0, 22.5, 40.0];
         c.evaluated_spans = 0..3;
@@ -771,7 +784,7 @@ mod tests {
         assert_eq!(c.evaluation_section(), (0.0, 155.0));
         // Repeating keeps the pattern, supports included.
         c.supports[1].stagger = -0.3;
-        c.set_span_count(7);
+        c.set_span_count(7).unwrap();
         assert_eq!(c.spans[4].length, 45.0);
         assert_eq!(c.supports[4].stagger, -0.3);
     }

@@ -786,7 +786,7 @@ mod tests {
     #[test]
     fn alternating_steps_reuse_their_factorisation() {
         let mut d = en50318_2018_simple_catenary();
-        d.set_span_count(2);
+        d.set_span_count(2).unwrap();
         d.evaluated_spans = 0..2;
         let options = Options { step: 1e-3, nonlinear: false, ..Options::default() };
         let mut a = Catenary::new(&d, options).unwrap();

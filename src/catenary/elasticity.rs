@@ -149,7 +149,7 @@ mod dropper_tests {
         let mut uplifts = Vec::new();
         for slack in [true, false] {
             let mut d = en50318_2018_simple_catenary();
-            d.set_span_count(2);
+            d.set_span_count(2).unwrap();
             d.evaluated_spans = 0..2;
             d.dropper_slack = slack;
             let cat = Catenary::new(&d, Options::default()).unwrap();

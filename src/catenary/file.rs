@@ -220,7 +220,7 @@ fn key_before(text: &str, line: usize, column: usize) -> Option<String> {
             before.push('\n');
         }
     }
-    let colon = before.rfind(|c: char| c == ':')?;
+    let colon = before.rfind(':')?;
     let head = before[..colon].trim_end().strip_suffix('"')?;
     let start = head.rfind('"')?;
     Some(head[start + 1..].to_string())

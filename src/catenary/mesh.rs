@@ -568,7 +568,7 @@ mod tests {
         // 90 droppers' clamps on both wires.
         assert_eq!(m.lumped.len(), 180);
         let mut bad = c.clone();
-        bad.set_span_count(0);
+        bad.set_span_count(0).unwrap();
         assert!(Mesh::from_design(&bad).unwrap_err().contains("spans"));
     }
 }

@@ -114,7 +114,7 @@ fn taut_string_under_a_moving_force_matches_the_modal_solution() {
 
 fn small_catenary() -> CatenaryDesign {
     let mut d = en50318_2018_simple_catenary();
-    d.set_span_count(2);
+    d.set_span_count(2).unwrap();
     d.evaluated_spans = 0..2;
     d.element_length = 1.0;
     d

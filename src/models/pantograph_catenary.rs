@@ -319,7 +319,7 @@ pub fn designs(values: &Values, resources: &Path) -> Result<(CatenaryDesign, Pan
     let given = |v: V| Some(values.real(v)).filter(|x| *x >= 0.0);
     let spans = values.integer(V::Spans);
     if spans >= 0 {
-        c.set_span_count(spans as usize);
+        c.set_span_count(spans as usize)?;
     }
     if let Some(l) = given(V::SpanLength) {
         c.set_span_length(l);
