@@ -465,14 +465,6 @@ impl RailVehicle {
         declare().0.iter().filter(|v| v.causality == railfmu_fmi::Causality::Parameter).filter_map(|v| values.get(v.value_reference).cloned()).collect()
     }
 
-    fn resolve(resources: &Path, name: &str) -> std::path::PathBuf {
-        if Path::new(name).is_absolute() {
-            Path::new(name).to_path_buf()
-        } else {
-            resources.join(name)
-        }
-    }
-
     fn track(&self, values: &Values, resources: &Path, rail_distance: f64) -> Result<Track, String> {
         let r = &self.refs;
         let file = values.string(r.track_file).trim();
@@ -484,7 +476,7 @@ impl RailVehicle {
             }
             return Ok(Track::Uniform(TrackLocal::uniform(if radius == 0.0 { 0.0 } else { 1.0 / radius }, h, rail_distance)));
         }
-        let path = Self::resolve(resources, file);
+        let path = super::resolve_resource(resources, file);
         let layout = Layout::read(&path).map_err(|e| format!("track.file: {e}"))?;
         let length = layout.end() + 10_000.0;
         let track = Preprocessor::new(layout, rail_distance, length, 0.5).map_err(|e| format!("track.file {}: {e}", path.display()))?;
@@ -494,7 +486,7 @@ impl RailVehicle {
     fn derive(&self, values: &Values, resources: &Path) -> Result<Derived, String> {
         let r = &self.refs;
         let name = values.string(r.vehicle_file).trim().to_string();
-        let path = Self::resolve(resources, if name.is_empty() { DEFAULT_VEHICLE } else { &name });
+        let path = super::resolve_resource(resources, if name.is_empty() { DEFAULT_VEHICLE } else { &name });
         let file = VehicleFile::read(&path).map_err(|e| format!("vehicle.file: {e}"))?;
         let mut c: ContactEntry = file.contact.clone();
         let text = |v: u32| values.string(v).trim().to_string();
