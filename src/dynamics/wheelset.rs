@@ -294,6 +294,61 @@ pub struct WheelForces {
     pub vertical: f64,
 }
 
+/// What one penetrating point of an elastic contact carries.
+#[derive(Clone, Copy, Debug)]
+pub struct PointLoad {
+    pub normal: f64,
+    pub penetration: f64,
+    /// Contact ellipse semi-axes (a, b) [m].
+    pub ellipse: (f64, f64),
+    pub creepage: Creepage,
+    pub creep: CreepForce,
+    /// The point's whole force on the wheel and its moment about the wheelset centre.
+    pub force: Vector3<f64>,
+    pub moment: Vector3<f64>,
+}
+
+impl WheelForces {
+    /// A wheel on the elastic contact: the sums over its penetrating points (each
+    /// point's load from `load`), with the geometry, approach, ellipse and creepages of
+    /// the point that carries most and the normal force of the other (the flange's); a
+    /// lifted wheel reports its nearest point's geometry. Also the total force and
+    /// moment, in the frame of `load`'s vectors (`lateral` and `vertical` are left to
+    /// the caller, who knows the track frame).
+    pub fn elastic(pts: &WheelPoints, mut load: impl FnMut(&ContactPoint) -> PointLoad) -> (WheelForces, Vector3<f64>, Vector3<f64>) {
+        let mut out = WheelForces::default();
+        let (mut main, mut force, mut moment) = (0.0, Vector3::zeros(), Vector3::zeros());
+        let geometry = |cp: &ContactPoint| WheelContact { radius: cp.radius, sin_angle: cp.sin_angle, cos_angle: cp.cos_angle };
+        for cp in pts.as_slice().iter().filter(|c| c.gap < 0.0) {
+            let p = load(cp);
+            force += p.force;
+            moment += p.moment;
+            out.creep.fx += p.creep.fx;
+            out.creep.fy += p.creep.fy;
+            if p.normal > main {
+                out.flange_normal = main;
+                main = p.normal;
+                out.geometry = geometry(cp);
+                out.penetration = p.penetration;
+                (out.a, out.b) = p.ellipse;
+                out.creepage = p.creepage;
+                out.wheel_y = cp.wheel_y;
+            } else {
+                out.flange_normal = p.normal;
+            }
+            out.normal += p.normal;
+            out.points += 1;
+        }
+        if out.points == 0 {
+            if let Some(cp) = pts.lowest() {
+                out.geometry = geometry(cp);
+                out.wheel_y = cp.wheel_y;
+            }
+        }
+        (out, force, moment)
+    }
+}
+
 /// Everything the outputs need at one instant.
 #[derive(Clone, Copy, Debug, Default)]
 pub struct WheelsetForces {
@@ -633,10 +688,7 @@ impl Wheelset<'_> {
         let mut force = Vector3::zeros();
         let mut moment = Vector3::zeros();
         let mut side_forces = |pts: &WheelPoints, s: f64| -> WheelForces {
-            let mut out = WheelForces::default();
-            let mut main_normal = 0.0;
-            let (mut total, mut fx) = (Vector3::zeros(), 0.0);
-            for cp in pts.as_slice().iter().filter(|c| c.gap < 0.0) {
+            let (mut out, total, torque) = WheelForces::elastic(pts, |cp| {
                 let delta = cp.penetration();
                 // Rate of penetration from the envelope derivatives of the gap.
                 let rate = -(vz + cp.dgap_droll * vphi + cp.dgap_dy * (vy - v * alignment_rate)) * cp.cos_angle;
@@ -651,35 +703,11 @@ impl Wheelset<'_> {
                 let creepage = Creepage { x: slip.dot(&t1) * inv_v_ref, y: slip.dot(&t2) * inv_v_ref, spin: w.dot(&n) * inv_v_ref };
                 let f = self.creep_force((ellipse.a, ellipse.b), &self.coefficients((ellipse.a, ellipse.b)), normal, &creepage);
                 let fvec = n * normal + t1 * f.fx + t2 * f.fy;
-                total += fvec;
-                fx += f.fx;
-                moment += arm.cross(&fvec) + n * f.mz;
-                if normal > main_normal {
-                    // The point carrying the most is the main one, the other the flange's.
-                    out.flange_normal = main_normal;
-                    main_normal = normal;
-                    out.geometry = WheelContact { radius: cp.radius, sin_angle: cp.sin_angle, cos_angle: cp.cos_angle };
-                    out.penetration = delta;
-                    (out.a, out.b) = (ellipse.a, ellipse.b);
-                    out.creepage = creepage;
-                    out.wheel_y = cp.wheel_y;
-                } else {
-                    out.flange_normal = normal;
-                }
-                out.normal += normal;
-                out.points += 1;
-            }
-            if out.points == 0 {
-                // No contact: report the nearest point's geometry.
-                if let Some(cp) = pts.lowest() {
-                    out.geometry = WheelContact { radius: cp.radius, sin_angle: cp.sin_angle, cos_angle: cp.cos_angle };
-                    out.wheel_y = cp.wheel_y;
-                }
-            }
-            out.creep = CreepForce { fx, ..CreepForce::default() };
-            out.lateral = total.y;
-            out.vertical = total.z;
+                PointLoad { normal, penetration: delta, ellipse: (ellipse.a, ellipse.b), creepage, creep: f, force: fvec, moment: arm.cross(&fvec) + n * f.mz }
+            });
+            (out.lateral, out.vertical) = (total.y, total.z);
             force += total;
+            moment += torque;
             out
         };
         let left = side_forces(&lp, 1.0);

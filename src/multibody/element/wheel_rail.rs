@@ -33,7 +33,7 @@ use crate::contact::hertz::HertzContact;
 use crate::contact::knife_edge::WheelContact;
 use crate::contact::search::{wheelset_minima, Pose, WheelPoints};
 use crate::creep::{CreepForce, Creepage, KalkerCoefficients};
-use crate::dynamics::wheelset::{ContactModel, CreepModel, ProfileContact, WheelForces, MIN_ROLLING_SPEED};
+use crate::dynamics::wheelset::{ContactModel, CreepModel, PointLoad, ProfileContact, WheelForces, MIN_ROLLING_SPEED};
 use crate::multibody::body::{Coords, Mat6, Motion, Wrench, PITCH, ROLL, S, Y, YAW, Z};
 use crate::track::irregularity::Irregularities;
 use nalgebra::{Matrix3, SMatrix, SVector, Vector3};
@@ -594,10 +594,7 @@ impl WheelRail {
         let inv_speed = 1.0 / speed;
         let mut wrench = Wrench::default();
         let mut wheel = |pts: &WheelPoints, side: f64| -> WheelForces {
-            let mut out = WheelForces::default();
-            let mut main = 0.0;
-            let (mut total, mut fx, mut fy) = (Vector3::zeros(), 0.0, 0.0);
-            for cp in pts.as_slice().iter().filter(|c| c.gap < 0.0) {
+            let (mut out, force, moment) = WheelForces::elastic(pts, |cp| {
                 let delta = cp.penetration();
                 // The rate of penetration from the envelope derivatives of the gap.
                 let delta_rate = -(vz + cp.dgap_droll * vroll + cp.dgap_dy * vy) * cp.cos_angle;
@@ -610,33 +607,11 @@ impl WheelRail {
                 let kalker = KalkerCoefficients::new(e.a, e.b, self.creep.poisson);
                 let f = self.creep.force((e.a, e.b), &kalker, normal, self.mu, &point.creepage, speed);
                 let force = point.n * normal + point.t1 * f.fx + point.t2 * f.fy;
-                total += force;
-                (fx, fy) = (fx + f.fx, fy + f.fy);
-                wrench.force += force;
-                wrench.moment += point.arm.cross(&force) + point.n * f.mz;
-                if normal > main {
-                    out.flange_normal = main;
-                    main = normal;
-                    out.geometry = WheelContact { radius: cp.radius, sin_angle: cp.sin_angle, cos_angle: cp.cos_angle };
-                    out.penetration = delta;
-                    (out.a, out.b) = (e.a, e.b);
-                    out.creepage = point.creepage;
-                    out.wheel_y = cp.wheel_y;
-                } else {
-                    out.flange_normal = normal;
-                }
-                out.normal += normal;
-                out.points += 1;
-            }
-            if out.points == 0 {
-                // Lifted: the geometry of the nearest point.
-                if let Some(cp) = pts.lowest() {
-                    out.geometry = WheelContact { radius: cp.radius, sin_angle: cp.sin_angle, cos_angle: cp.cos_angle };
-                    out.wheel_y = cp.wheel_y;
-                }
-            }
-            out.creep = CreepForce { fx, fy, mz: 0.0 };
-            let track = m.frame.rotation.transpose() * total;
+                PointLoad { normal, penetration: delta, ellipse: (e.a, e.b), creepage: point.creepage, creep: f, force, moment: point.arm.cross(&force) + point.n * f.mz }
+            });
+            wrench.force += force;
+            wrench.moment += moment;
+            let track = m.frame.rotation.transpose() * force;
             (out.lateral, out.vertical) = (track.y, track.z);
             out
         };
