@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="RailVehicle" guid="{a75a8aa4-7eba-eb2d-d6c1-49b5725a214c}" description="Full railway vehicle (carbody, bogies, wheelsets, suspensions from a vehicle file; Manchester benchmark vehicle 1 by default) on real wheel/rail profiles, in trajectory coordinates by the embedding technique (Shabana)" author="railfmu" version="0.1.0" generationTool="railfmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="RailVehicle" guid="{4fd9eb75-ebf6-6fb8-3ee2-63aa025a0208}" description="Full railway vehicle (carbody, bogies, wheelsets, suspensions from a vehicle file; Manchester benchmark vehicle 1 by default) on real wheel/rail profiles, in trajectory coordinates by the embedding technique (Shabana)" author="railfmu" version="0.1.0" generationTool="railfmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="RailVehicle" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -213,7 +213,7 @@
       <String start="prescribed"/>
     </ScalarVariable>
     <!-- index 29 -->
-    <ScalarVariable name="formulation" valueReference="28" description="Equations of motion: embedding (trajectory coordinates less those the contact constraints fix, Shabana 6.4) or augmented (absolute coordinates with Euler parameters, the prescribed motion and the contact as constraints with Lagrange multipliers and Baumgarte stabilisation, a sparse saddle-point system; longitudinal = prescribed)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="formulation" valueReference="28" description="Equations of motion: embedding (trajectory coordinates less those the contact constraints fix, Shabana 6.4) or augmented (absolute coordinates with Euler parameters, the prescribed motion and the contact as constraints with Lagrange multipliers and Baumgarte stabilisation, a sparse saddle-point system; with longitudinal = free each body&apos;s station is the foot of its centre of gravity on the track)" causality="parameter" variability="fixed" initial="exact">
       <String start="embedding"/>
     </ScalarVariable>
     <!-- index 30 -->

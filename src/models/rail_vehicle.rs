@@ -173,7 +173,7 @@ fn declare() -> (Vec<Variable>, Refs) {
     let par = |name: &'static str, start: f64, q: Q, doc: &'static str| move |vr: u32| Variable::real(vr, name, start).parameter().quantity(q).describe(doc);
     r.vehicle_file = d.add(text("vehicle.file", DEFAULT_VEHICLE, "Vehicle file (JSON): an absolute path or a file in the FMU's resources (vehicles/manchester.json, the Manchester benchmark vehicle 1; vehicles/two_axle_wagon.json)"));
     r.longitudinal = d.add(text("longitudinal", "prescribed", "Forward motion: prescribed (every body at the input speed) or free (every body's arc length a degree of freedom, driven by traction_torque through the creep forces, against running resistance, grade and the couplers; speed is then the initial speed)"));
-    r.formulation = d.add(text("formulation", "embedding", "Equations of motion: embedding (trajectory coordinates less those the contact constraints fix, Shabana 6.4) or augmented (absolute coordinates with Euler parameters, the prescribed motion and the contact as constraints with Lagrange multipliers and Baumgarte stabilisation, a sparse saddle-point system; longitudinal = prescribed)"));
+    r.formulation = d.add(text("formulation", "embedding", "Equations of motion: embedding (trajectory coordinates less those the contact constraints fix, Shabana 6.4) or augmented (absolute coordinates with Euler parameters, the prescribed motion and the contact as constraints with Lagrange multipliers and Baumgarte stabilisation, a sparse saddle-point system; with longitudinal = free each body's station is the foot of its centre of gravity on the track)"));
     r.track_file = d.add(text("track.file", "", "Track layout file (CSV s,curvature,superelevation,grade): an absolute path or a file in the FMU's resources; when set, track.radius and track.superelevation are ignored"));
     r.track_radius = d.add(par("track.radius", 0.0, Q::Length, "Curve radius, positive for a left-hand curve; 0 is tangent track"));
     r.superelevation = d.add(|vr| par("track.superelevation", 0.0, Q::Length, "Height of the right rail over the left rail")(vr).min(-0.3).max(0.3));
@@ -555,7 +555,6 @@ impl RailVehicle {
                 ))
             }
             "embedding" => None,
-            "augmented" if free => return Err("formulation = augmented takes longitudinal = prescribed in this version".into()),
             "augmented" => Some(Augmented::default()),
             other => return Err(format!("formulation: '{other}' is neither 'embedding' nor 'augmented'")),
         };
@@ -689,7 +688,11 @@ impl Model for RailVehicle {
             self.last_inputs = inputs.clone();
         }
         // Creep damping scales with 1/V: a Jacobian taken at another speed is renewed.
-        let speed = if d.augmented.is_some() { inputs.speed } else { v.speed(&self.x, inputs.speed) };
+        let speed = match (&d.augmented, d.free) {
+            (Some(_), true) => self.last.as_ref().map_or(inputs.speed, |(_, _, e)| e.qd[0][S]),
+            (Some(_), false) => inputs.speed,
+            (None, _) => v.speed(&self.x, inputs.speed),
+        };
         if (speed - self.jacobian_speed).abs() > 0.05 * self.jacobian_speed.max(1.0) {
             solver.forget_jacobian();
             self.jacobian_speed = speed;

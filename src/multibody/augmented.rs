@@ -7,7 +7,9 @@
 //! Newton–Euler equations m R̈ = F + Σ reactions and I_g ω̇ + ω × I_g ω = τ + Σ moments
 //! hold in global components, and ṗ = ½ (0, ω) ⊗ p. The Euler-parameter constraint
 //! pᵀp = 1 is kept by the kinematic stabilisation ṗ += k (1 − pᵀp) p. The constraints:
-//! - the prescribed forward motion: each body's centre of gravity stays in the normal
+//! - the prescribed forward motion (`longitudinal = prescribed`; with `free` each
+//!   body's station is the foot of its centre of gravity on the track, found by
+//!   Newton's method, and no constraint holds it): each body's centre of gravity stays in the normal
 //!   plane of the track at its station s_i = S + x_i, u_x = x̂ᵀ A(s_i)ᵀ (R − R(s_i)) = 0,
 //!   with a reaction along the track's tangent, unless a joint holds the body (a
 //!   traction rod, [`super::joint`]): then the joint's constraint takes its row;
@@ -115,9 +117,24 @@ impl Augmented {
         let mut motions: Vec<Motion> = Vec::with_capacity(nb);
         let mut offsets = vec![(0.0, 0.0); nb];
         let mut cursor = crate::track::TrackCursor::default();
+        let free = v.free_longitudinal();
         for (b, body) in v.bodies.iter().enumerate() {
             let (r, p, vel, w, _) = body_state(x, b);
-            let frame = v.track.frame(station + body.x, &mut cursor);
+            let mut s = station + body.x;
+            let mut frame = v.track.frame(s, &mut cursor);
+            if free {
+                // The free forward motion: the body's station is the foot of its centre
+                // of gravity on the track, u_x = tᵀ(R − R(s)) = 0, by Newton's method
+                // from the reference's, ∂u_x/∂s = −(1 + (w × u)_x).
+                for _ in 0..8 {
+                    let u = frame.rotation.transpose() * (r - frame.origin);
+                    if u.x.abs() < 1e-12 {
+                        break;
+                    }
+                    s += u.x / (1.0 + frame.darboux.cross(&u).x);
+                    frame = v.track.frame(s, &mut cursor);
+                }
+            }
             let at = frame.rotation.transpose();
             let rot = p.to_rotation_matrix().into_inner();
             let u = at * (r - frame.origin);
@@ -126,10 +143,12 @@ impl Augmented {
             let yaw = (-rel[(0, 1)]).atan2(rel[(1, 1)]);
             let pitch = (-rel[(2, 0)]).atan2(rel[(2, 2)]);
             let dw = frame.darboux;
-            let ud = at * vel - (Vector3::x() + dw.cross(&u)) * speed;
-            let rates = angle_axes(roll, yaw).try_inverse().ok_or_else(|| format!("{}: roll of 90°", body.name))? * (at * w - dw * speed);
-            q[b] = Coords::from_column_slice(&[station + body.x, u.y, u.z - body.height, roll, pitch, yaw]);
-            qd[b] = Coords::from_column_slice(&[speed, ud.y, ud.z, rates.x, rates.y, rates.z]);
+            // ṡ from the x row of Aᵀṙ = (x̂ + w × u) ṡ + u̇ (u̇_x = 0 when s is the foot).
+            let sd = if free { (at * vel).x / (1.0 + dw.cross(&u).x) } else { speed };
+            let ud = at * vel - (Vector3::x() + dw.cross(&u)) * sd;
+            let rates = angle_axes(roll, yaw).try_inverse().ok_or_else(|| format!("{}: roll of 90°", body.name))? * (at * w - dw * sd);
+            q[b] = Coords::from_column_slice(&[s, u.y, u.z - body.height, roll, pitch, yaw]);
+            qd[b] = Coords::from_column_slice(&[sd, ud.y, ud.z, rates.x, rates.y, rates.z]);
             let mut m = body.motion(&frame, &q[b], &qd[b]);
             // The exact absolute motion (the trajectory coordinates leave out u_x).
             (m.position, m.rotation, m.velocity, m.omega) = (r, rot, vel, w);
@@ -177,6 +196,11 @@ impl Augmented {
                 rhs[o + 3 + i] = w.moment[i] - gyro[i];
             }
             if held[b].is_some() {
+                continue;
+            }
+            if free {
+                // No prescribed station: the row's multiplier is zero.
+                k.add(row_s, row_s, 1.0);
                 continue;
             }
             // The prescribed station: ü_x = x̂ᵀ(AᵀR̈ − c_r) = −2α u̇_x − α² u_x, its reaction along t.
@@ -305,7 +329,8 @@ impl Augmented {
             qdd[b] = Coords::from_column_slice(&[0.0, u.y, u.z, ang.x, ang.y, ang.z]);
         }
         let last = dx.len() - 1;
-        dx[last] = speed;
+        // The reference station follows the first body (its guess, when free).
+        dx[last] = qd[0][S];
         // The multiplier pushes the ends apart: tension is its negative.
         let joints = v.joints.iter().map(|j| -sol[6 * nb + j.b]).collect();
         Ok(Evaluation { dx, q, qd, qdd, motions, elements: states, contacts, joints })

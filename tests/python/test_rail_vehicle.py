@@ -335,13 +335,16 @@ def trend(t, v):
     return best[1]
 
 
+@pytest.mark.parametrize("formulation", ["embedding", "augmented"])
 @pytest.mark.parametrize("torque, grade, resistance", [(5e3, 0.0, 0.0), (0.0, 0.01, 0.0), (0.0, 0.0, 2e3), (-4e3, 0.01, 1e3)],
                          ids=["traction", "grade", "resistance", "braking-uphill"])
-def test_free_forward_motion_follows_newton(make, vehicle, tmp_path, torque, grade, resistance):
+def test_free_forward_motion_follows_newton(make, vehicle, tmp_path, torque, grade, resistance, formulation):
     """longitudinal = free: the forward acceleration is the tractive force 4T/r less the
     grade's g·sin(atan g)·M and the running resistance, over the translating mass plus
-    the wheelsets' rotary inertia 4·Iyy/r² (rolling without slip to a creepage of 1e-3)."""
-    start = {"longitudinal": "free", "speed": 20.0}
+    the wheelsets' rotary inertia 4·Iyy/r² (rolling without slip to a creepage of 1e-3),
+    in both formulations (the augmented one finds each body's station as the foot of
+    its centre of gravity on the track)."""
+    start = {"longitudinal": "free", "speed": 20.0, "formulation": formulation}
     for i in range(1, 5):
         start[f"traction_torque[{i}]"] = torque
     if grade:
