@@ -103,6 +103,7 @@ pub fn contact(args: &[String]) -> Result<String, String> {
             let rolling = Rolling::parse(value(args, "--rolling").unwrap_or("axle"))?;
             out += ",left_N,left_Fx,left_Fs,right_N,right_Fx,right_Fs,left_a,left_b,right_a,right_b";
             out += ",left_Y,left_Q,right_Y,right_Q,left_angle_loaded,right_angle_loaded,left_points_loaded,right_points_loaded";
+            out += ",left_ywheel_loaded,right_ywheel_loaded";
             Some((n, speed, mu, law, yaw_per_y, rolling))
         }
         None => None,
@@ -153,13 +154,13 @@ pub fn contact(args: &[String]) -> Result<String, String> {
                 let patch = Patch { a: e.a, b: e.b, normal_force: normal, mu: *mu, shear_modulus: g, poisson: STEEL.poisson, speed: *speed };
                 law.forces(&patch, c)
             };
-            match quasi_static::solve(&pair, y, &op, *rolling, &options, creep) {
+            match quasi_static::solve(&pair, y, &op, *rolling, &options, Some(row.pose), creep) {
                 Ok(q) => {
                     let (ml, mr) = (q.left.main().expect("loaded"), q.right.main().expect("loaded"));
                     let (fl, fr) = (q.left.force(), q.right.force());
                     let _ = write!(
                         line,
-                        ",{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}",
+                        ",{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}",
                         q.left.normal(),
                         q.left.fx(),
                         q.left.fy(),
@@ -177,7 +178,9 @@ pub fn contact(args: &[String]) -> Result<String, String> {
                         ml.point.sin_angle.asin(),
                         mr.point.sin_angle.asin(),
                         q.left.points.len(),
-                        q.right.points.len()
+                        q.right.points.len(),
+                        ml.point.wheel_y,
+                        mr.point.wheel_y
                     );
                 }
                 Err(e) => {

@@ -75,7 +75,8 @@ fn loaded_free_rolling_wheelset_carries_its_load() {
     assert_eq!(
         header[13..].join(","),
         "left_N,left_Fx,left_Fs,right_N,right_Fx,right_Fs,left_a,left_b,right_a,right_b,\
-         left_Y,left_Q,right_Y,right_Q,left_angle_loaded,right_angle_loaded,left_points_loaded,right_points_loaded"
+         left_Y,left_Q,right_Y,right_Q,left_angle_loaded,right_angle_loaded,left_points_loaded,right_points_loaded,\
+         left_ywheel_loaded,right_ywheel_loaded"
     );
     for r in &rows {
         // Each wheel carries the 50 kN load with its normal and creep forces together,
