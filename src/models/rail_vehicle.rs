@@ -820,10 +820,16 @@ impl Model for RailVehicle {
             self.derived = None;
             return Ok(());
         }
-        let d = match self.derived.take() {
+        let mut d = match self.derived.take() {
             Some(d) if d.from == Self::parameter_values(values) => d,
             _ => self.derive(values, &ctx.resources)?,
         };
+        // A freshly derived vehicle has the prescribed layout that initialization
+        // starts from; the state is in the run's.
+        if d.vehicle.free_longitudinal() != d.free {
+            let nominal = d.vehicle.nominal_state(0.0, 0.0);
+            d.vehicle.set_free_longitudinal(d.free, &nominal, 0.0);
+        }
         let v = &d.vehicle;
         let m = v.wheelsets.len();
         let mut x = DVector::zeros(d.state_len());

@@ -129,7 +129,20 @@ where
         w.f64(self.h);
         w.bool(self.jac_valid);
         w.f64(self.theta);
-        w.f64s(self.jac.as_slice());
+        // A multibody Jacobian is mostly zeros (bodies couple through their elements
+        // only): a bitmap of the entries that are not +0.0, then their values, keeps
+        // the FMU state small and exact.
+        let jac = self.jac.as_slice();
+        let mut bits = vec![0u8; jac.len().div_ceil(8)];
+        for (i, v) in jac.iter().enumerate() {
+            if v.to_bits() != 0 {
+                bits[i / 8] |= 1 << (i % 8);
+            }
+        }
+        w.bytes(&bits);
+        for v in jac.iter().filter(|v| v.to_bits() != 0) {
+            w.f64(*v);
+        }
         w.bool(self.fsal.is_some());
         if let Some(f) = &self.fsal {
             w.f64s(f.as_slice());
@@ -147,7 +160,17 @@ where
         if !(0.0..=1.0).contains(&s.theta) {
             return Err(format!("Newton contraction rate {} in the state is outside [0, 1]", s.theta));
         }
-        r.f64s_into(s.jac.as_mut_slice())?;
+        let jac = s.jac.as_mut_slice();
+        let bits = r.bytes()?;
+        if bits.len() != jac.len().div_ceil(8) {
+            return Err(format!("the FMU state's Jacobian has a map of {} bytes, {} expected", bits.len(), jac.len().div_ceil(8)));
+        }
+        for (i, v) in jac.iter_mut().enumerate() {
+            *v = if bits[i / 8] & (1 << (i % 8)) != 0 { r.f64()? } else { 0.0 };
+        }
+        if !jac.iter().all(|v| v.is_finite()) {
+            return Err("the FMU state holds a Jacobian that is not finite".into());
+        }
         if r.bool()? {
             let mut f = s.scale.clone();
             r.f64s_into(f.as_mut_slice())?;

@@ -210,8 +210,15 @@ def test_a_large_lateral_rail_shift_derails_with_a_discard(make):
     assert v.fmu.getBooleanStatus(fmi2Terminated) is True
 
 
-def test_fmu_state_restores_bit_identically(make):
-    v = make().init({"speed": 30.0, "init.y": 2e-3, "track.irregularities": "ERRI-low:seed=3"})
+@pytest.mark.parametrize("variant", [{}, {"contact.formulation": "ECF"}, {"longitudinal": "free"}, {"formulation": "augmented", "longitudinal": "free"}], ids=["CCF", "ECF", "free", "augmented-free"])
+def test_fmu_state_restores_bit_identically(make, variant):
+    """A state taken mid-run and restored (in place, and serialized into a fresh
+    instance) continues bit for bit, the outputs read right after the restore
+    included, and serializes under 64 kB; with either contact formulation and with
+    the free forward motion in both formulations (a deserialized state takes the
+    free layout of the coordinates)."""
+    start = {"speed": 30.0, "init.y": 2e-3, "track.irregularities": "ERRI-low:seed=3", **variant}
+    v = make().init(start)
     names = ["wheelset[1].y", "wheelset[4].left.Q", "carbody.acc_y.front", "pantograph.base_z"]
     v.run(0.3, 1e-3, names)
     state = v.fmu.getFMUstate()
@@ -222,7 +229,7 @@ def test_fmu_state_restores_bit_identically(make):
     np.testing.assert_array_equal(first, again)
     bytes_ = v.fmu.serializeFMUstate(state)
     assert len(bytes_) < 64 * 1024, f"{len(bytes_)} bytes"
-    fresh = make("fresh").init({"speed": 30.0, "init.y": 2e-3, "track.irregularities": "ERRI-low:seed=3"})
+    fresh = make("fresh").init(start)
     fresh.fmu.setFMUstate(fresh.fmu.deSerializeFMUstate(bytes_))
     fresh.time = 0.3
     np.testing.assert_array_equal(first, fresh.run(0.6, 1e-3, names))
