@@ -827,8 +827,7 @@ impl Model for RailVehicle {
         // A freshly derived vehicle has the prescribed layout that initialization
         // starts from; the state is in the run's.
         if d.vehicle.free_longitudinal() != d.free {
-            let nominal = d.vehicle.nominal_state(0.0, 0.0);
-            d.vehicle.set_free_longitudinal(d.free, &nominal, 0.0);
+            d.vehicle.lay_out(d.free);
         }
         let v = &d.vehicle;
         let m = v.wheelsets.len();

@@ -22,9 +22,9 @@ use std::cell::RefCell;
 const MIN_RESISTANCE_SPEED: f64 = 0.1;
 
 /// The coordinates of every body: the arc length free or prescribed, z and roll of a
-/// wheelset on constraint contact (`constrained`) dependent, every other one free;
-/// and their number.
-fn layout(constrained: &[bool], free_longitudinal: bool) -> (Vec<[Coordinate; 6]>, usize) {
+/// wheelset on constraint contact dependent, every other one free; and their number.
+fn layout(contact_of: &[Option<usize>], wheelsets: &[WheelRail], free_longitudinal: bool) -> (Vec<[Coordinate; 6]>, usize) {
+    let constrained: Vec<bool> = contact_of.iter().map(|c| c.is_some_and(|k| !wheelsets[k].is_elastic())).collect();
     let mut n_free = 0;
     let coordinates = (0..constrained.len())
         .map(|b| {
@@ -150,8 +150,7 @@ impl Vehicle {
             }
             *slot = Some(k);
         }
-        let constrained: Vec<bool> = contact_of.iter().map(|c| c.is_some_and(|k| !wheelsets[k].is_elastic())).collect();
-        let (coordinates, n_free) = layout(&constrained, false);
+        let (coordinates, n_free) = layout(&contact_of, &wheelsets, false);
         let cursors = RefCell::new(vec![TrackCursor::default(); bodies.len()]);
         Ok(Vehicle {
             name,
@@ -179,10 +178,15 @@ impl Vehicle {
     pub fn set_free_longitudinal(&mut self, free: bool, x: &DVector<f64>, speed: f64) -> DVector<f64> {
         let (q, qd) = self.body_states(x, speed);
         let station = self.station(x);
-        self.free_longitudinal = free;
-        let constrained: Vec<bool> = self.contact_of.iter().map(|c| c.is_some_and(|k| !self.wheelsets[k].is_elastic())).collect();
-        (self.coordinates, self.n_free) = layout(&constrained, free);
+        self.lay_out(free);
         self.state_of(&q, &qd, station)
+    }
+
+    /// The layout of the coordinates with the forward motion free or prescribed, no
+    /// state to carry over (a restored state is already in it).
+    pub fn lay_out(&mut self, free: bool) {
+        self.free_longitudinal = free;
+        (self.coordinates, self.n_free) = layout(&self.contact_of, &self.wheelsets, free);
     }
 
     pub fn free_longitudinal(&self) -> bool {

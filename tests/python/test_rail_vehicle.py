@@ -245,6 +245,16 @@ def test_any_communication_step_gives_the_same_response(make, h):
     np.testing.assert_allclose(b, a, atol=2e-6)
 
 
+def failed_initialization(v, start) -> list[str]:
+    """Initializes with `start`, which must fail with fmi2Error; the messages logged."""
+    v.instantiate()
+    v.fmu.setupExperiment(startTime=0.0)
+    v.set(start)
+    v.fmu.enterInitializationMode()
+    assert v.dll.fmi2ExitInitializationMode(v.fmu.component) == FMI_ERROR
+    return [r.message for r in v.log()]
+
+
 @pytest.mark.parametrize(
     "start, pattern",
     [
@@ -255,14 +265,8 @@ def test_any_communication_step_gives_the_same_response(make, h):
     ],
 )
 def test_bad_parameters_fail_initialization_with_a_message(make, start, pattern):
-    v = make()
-    v.instantiate()
-    v.fmu.setupExperiment(startTime=0.0)
-    v.set(start)
-    v.fmu.enterInitializationMode()
-    status = v.dll.fmi2ExitInitializationMode(v.fmu.component)
-    assert status == FMI_ERROR
-    assert any(pattern in r.message for r in v.log()), [r.message for r in v.log()]
+    messages = failed_initialization(make(), start)
+    assert any(pattern in m for m in messages), messages
 
 
 def test_a_garbled_vehicle_file_names_the_file_the_key_and_the_reason(make, vehicle, tmp_path):
@@ -271,13 +275,7 @@ def test_a_garbled_vehicle_file_names_the_file_the_key_and_the_reason(make, vehi
     bad["bodies"][1]["mass"] = -5
     path = tmp_path / "bad.json"
     path.write_text(json.dumps(bad))
-    v = make()
-    v.instantiate()
-    v.fmu.setupExperiment(startTime=0.0)
-    v.set({"vehicle.file": str(path)})
-    v.fmu.enterInitializationMode()
-    assert v.dll.fmi2ExitInitializationMode(v.fmu.component) == FMI_ERROR
-    text = " ".join(r.message for r in v.log())
+    text = " ".join(failed_initialization(make(), {"vehicle.file": str(path)}))
     assert "bad.json" in text and "bodies[1] (bogie1).mass = -5" in text, text
 
 
@@ -406,13 +404,8 @@ def test_traction_rods_hold_the_bogies_on_a_grade(make, vehicle, tmp_path):
     assert forces[2] == 0.0
     level = make("level").init({"vehicle.file": str(path), "speed": 20.0, "formulation": "augmented"}).run(0.5, 1e-3, names)
     assert np.abs(level).max() < 1.0
-    e = make("embedding")
-    e.instantiate()
-    e.fmu.setupExperiment(startTime=0.0)
-    e.set(start)
-    e.fmu.enterInitializationMode()
-    assert e.dll.fmi2ExitInitializationMode(e.fmu.component) == FMI_ERROR
-    assert any("formulation = augmented" in r.message for r in e.log()), [r.message for r in e.log()]
+    messages = failed_initialization(make("embedding"), start)
+    assert any("formulation = augmented" in m for m in messages), messages
 
 
 @pytest.mark.parametrize("track", [{}, {"track.file": "curve_R1200.csv", "init.s": 60.0, "speed": 40.0}], ids=["tangent", "curve_R1200.csv"])
