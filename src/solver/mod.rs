@@ -6,13 +6,15 @@
 
 mod generalized_alpha;
 mod lu;
+mod newton;
 mod step_cache;
 mod tr_bdf2;
 
 pub use lu::Lu;
 pub use generalized_alpha::{GeneralizedAlpha, Motion, Update};
 pub use step_cache::StepCache;
-pub use tr_bdf2::{Settings, Statistics, StepFailure, TrBdf2};
+pub use newton::Statistics;
+pub use tr_bdf2::{Settings, StepFailure, TrBdf2};
 
 use nalgebra::allocator::Allocator;
 use nalgebra::{DefaultAllocator, Dim, OVector};

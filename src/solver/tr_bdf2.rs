@@ -16,10 +16,10 @@
 //! components do not inflate it. Creep forces make the wheelset equations very stiff
 //! at low speed (eigenvalues ≈ −2 f22/(m V)), which is why an implicit method is used.
 
-use super::lu::Lu;
+use super::newton::{Newton, Statistics};
 use super::OdeSystem;
 use nalgebra::allocator::Allocator;
-use nalgebra::{DefaultAllocator, Dim, OMatrix, OVector};
+use nalgebra::{DefaultAllocator, Dim, OVector};
 use railfmu_fmi::state::{StateReader, StateWriter};
 
 const SQRT2: f64 = std::f64::consts::SQRT_2;
@@ -27,14 +27,6 @@ const D: f64 = 1.0 - SQRT2 / 2.0;
 const W: f64 = SQRT2 / 4.0;
 const BHAT: [f64; 3] = [(1.0 - W) / 3.0, (3.0 * W + 1.0) / 3.0, D / 3.0];
 const B: [f64; 3] = [W, W, D];
-const MAX_NEWTON: usize = 7;
-/// The finite-difference increments of the Jacobian are 1e-7 of a component or of
-/// this multiple of its error scale: well above the noise of an iterative model (a
-/// contact search converged to 1e-9 m), well below the scale of its nonlinearity.
-const FD_SCALE: f64 = 100.0;
-/// Newton stops when the estimated remaining error θ/(1−θ)·‖Δ‖ is below this
-/// fraction of the tolerance (Hairer & Wanner, Solving ODEs II, §IV.8, κ).
-const KAPPA: f64 = 0.03;
 
 /// Tunable settings of the integrator.
 #[derive(Clone, Copy, Debug)]
@@ -68,36 +60,11 @@ where
 {
     /// Step size to try next.
     h: f64,
-    /// Jacobian ∂f/∂x, reused over steps while Newton converges well.
-    jac: OMatrix<f64, Dm, Dm>,
-    jac_valid: bool,
-    /// Per-component absolute scale: atol_i = rtol · scale_i.
-    scale: OVector<f64, Dm>,
+    /// The stages' Newton solver (Jacobian, factors, contraction rate).
+    newton: Newton<Dm>,
     /// f(x) at the current state ("first same as last"), kept across calls while the
     /// caller's inputs stay the same; the caller clears it when they change.
     fsal: Option<OVector<f64, Dm>>,
-    /// LU factors of I − h d J for `lu_hd` (derived data, not serialized).
-    lu: Option<(f64, Lu<Dm>)>,
-    /// The contraction rate θ of the last Newton solve that measured one: with it a
-    /// first correction already small enough ends the iteration after one evaluation
-    /// (Hairer & Wanner §IV.8). It relaxes towards 1 at every solve that does not
-    /// measure it, so that a stale estimate soon forces a second iteration.
-    theta: f64,
-    /// Work done so far (diagnostics, not part of the state).
-    stats: Statistics,
-}
-
-/// What the integrator has done since it was made or restored.
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
-pub struct Statistics {
-    /// Evaluations of the right-hand side (those of the Jacobians included).
-    pub evaluations: u64,
-    /// Accepted steps.
-    pub steps: u64,
-    /// Steps rejected by the error estimate or a failed Newton solve.
-    pub rejected: u64,
-    /// Finite-difference Jacobians.
-    pub jacobians: u64,
 }
 
 impl<Dm: Dim> TrBdf2<Dm>
@@ -105,13 +72,12 @@ where
     DefaultAllocator: Allocator<Dm> + Allocator<Dm, Dm>,
 {
     pub fn new(scale: OVector<f64, Dm>, h0: f64) -> Self {
-        let (rows, _) = scale.shape_generic();
-        TrBdf2 { h: h0, jac: OMatrix::zeros_generic(rows, rows), jac_valid: false, scale, fsal: None, lu: None, theta: 1.0, stats: Statistics::default() }
+        TrBdf2 { h: h0, newton: Newton::new(scale), fsal: None }
     }
 
     /// The work done since the integrator was made or restored.
     pub fn statistics(&self) -> Statistics {
-        self.stats
+        self.newton.stats
     }
 
     /// Forgets f(x) of the current state (the inputs changed).
@@ -121,28 +87,13 @@ where
 
     /// Forgets the Jacobian (the parameters changed).
     pub fn forget_jacobian(&mut self) {
-        self.jac_valid = false;
+        self.newton.jac_valid = false;
     }
 
-    /// Writes the integrator's memory: step size, Jacobian and f(x).
+    /// Writes the integrator's memory: step size, Newton solver and f(x).
     pub fn write(&self, w: &mut StateWriter) {
         w.f64(self.h);
-        w.bool(self.jac_valid);
-        w.f64(self.theta);
-        // A multibody Jacobian is mostly zeros (bodies couple through their elements
-        // only): a bitmap of the entries that are not +0.0, then their values, keeps
-        // the FMU state small and exact.
-        let jac = self.jac.as_slice();
-        let mut bits = vec![0u8; jac.len().div_ceil(8)];
-        for (i, v) in jac.iter().enumerate() {
-            if v.to_bits() != 0 {
-                bits[i / 8] |= 1 << (i % 8);
-            }
-        }
-        w.bytes(&bits);
-        for v in jac.iter().filter(|v| v.to_bits() != 0) {
-            w.f64(*v);
-        }
+        self.newton.write(w);
         w.bool(self.fsal.is_some());
         if let Some(f) = &self.fsal {
             w.f64s(f.as_slice());
@@ -151,120 +102,19 @@ where
 
     /// Restores what [`Self::write`] wrote, for a state of the dimension of `scale`.
     pub fn read(scale: OVector<f64, Dm>, r: &mut StateReader) -> Result<Self, String> {
-        let mut s = TrBdf2::new(scale, r.f64()?);
-        if !(s.h.is_finite() && s.h > 0.0) {
-            return Err(format!("integrator step {} s in the state is not a positive number", s.h));
+        let h = r.f64()?;
+        if !(h.is_finite() && h > 0.0) {
+            return Err(format!("integrator step {h} s in the state is not a positive number"));
         }
-        s.jac_valid = r.bool()?;
-        s.theta = r.f64()?;
-        if !(0.0..=1.0).contains(&s.theta) {
-            return Err(format!("Newton contraction rate {} in the state is outside [0, 1]", s.theta));
-        }
-        let jac = s.jac.as_mut_slice();
-        let bits = r.bytes()?;
-        if bits.len() != jac.len().div_ceil(8) {
-            return Err(format!("the FMU state's Jacobian has a map of {} bytes, {} expected", bits.len(), jac.len().div_ceil(8)));
-        }
-        for (i, v) in jac.iter_mut().enumerate() {
-            *v = if bits[i / 8] & (1 << (i % 8)) != 0 { r.f64()? } else { 0.0 };
-        }
-        if !jac.iter().all(|v| v.is_finite()) {
-            return Err("the FMU state holds a Jacobian that is not finite".into());
-        }
-        if r.bool()? {
-            let mut f = s.scale.clone();
+        let newton = Newton::read(scale, r)?;
+        let fsal = if r.bool()? {
+            let mut f = newton.scale.clone();
             r.f64s_into(f.as_mut_slice())?;
-            s.fsal = Some(f);
-        }
-        Ok(s)
-    }
-
-    /// Forward differences about f(x) itself: the reused stage derivative differs from
-    /// f(x) by the Newton residual over h·d, which the division by δ would amplify.
-    fn update_jacobian<S: OdeSystem<Dm>>(&mut self, sys: &S, x: &OVector<f64, Dm>) {
-        self.stats.jacobians += 1;
-        self.stats.evaluations += x.len() as u64 + 1;
-        let f0 = sys.rhs(x);
-        for j in 0..x.len() {
-            let delta = 1e-7 * x[j].abs().max(FD_SCALE * self.scale[j]);
-            let mut xp = x.clone();
-            xp[j] += delta;
-            let fp = sys.rhs(&xp);
-            self.jac.set_column(j, &((fp - &f0) / delta));
-        }
-        self.jac_valid = true;
-        self.lu = None;
-        // A new Jacobian: its contraction rate is unknown.
-        self.theta = 1.0;
-    }
-
-    fn factor(&mut self, hd: f64) -> bool {
-        if let Some((l, _)) = &self.lu {
-            if *l == hd {
-                return true;
-            }
-        }
-        let (rows, _) = self.scale.shape_generic();
-        let m = OMatrix::<f64, Dm, Dm>::identity_generic(rows, rows) - &self.jac * hd;
-        self.lu = Lu::new(m).map(|lu| (hd, lu));
-        self.lu.is_some()
-    }
-
-    fn solve(&self, r: &OVector<f64, Dm>) -> OVector<f64, Dm> {
-        self.lu.as_ref().expect("factorised").1.solve(r)
-    }
-
-    fn norm(&self, v: &OVector<f64, Dm>, x0: &OVector<f64, Dm>, x1: &OVector<f64, Dm>, rtol: f64) -> f64 {
-        let n = v.len();
-        let mut s = 0.0;
-        for i in 0..n {
-            let sc = rtol * (self.scale[i] + x0[i].abs().max(x1[i].abs()));
-            s += (v[i] / sc).powi(2);
-        }
-        (s / n as f64).sqrt()
-    }
-
-    /// Solves Y − h d f(Y) = psi by simplified Newton from `y`; returns the iterate and
-    /// the convergence rate, or None when it diverges.
-    fn newton<S: OdeSystem<Dm>>(
-        &mut self,
-        sys: &S,
-        psi: &OVector<f64, Dm>,
-        mut y: OVector<f64, Dm>,
-        hd: f64,
-        x0: &OVector<f64, Dm>,
-        rtol: f64,
-    ) -> Option<(OVector<f64, Dm>, f64)> {
-        let mut prev = f64::INFINITY;
-        // The rate remembered from earlier solves, relaxed towards 1 (Hairer's
-        // faccon = max(faccon, uround)^0.8).
-        let mut rate: f64 = self.theta.max(1e-4).powf(0.8).min(0.9);
-        self.theta = rate;
-        for it in 0..MAX_NEWTON {
-            self.stats.evaluations += 1;
-            let g = &y - sys.rhs(&y) * hd - psi;
-            let dy = self.solve(&(-g));
-            y += &dy;
-            let n = self.norm(&dy, x0, &y, rtol);
-            if !n.is_finite() {
-                return None;
-            }
-            if it > 0 {
-                rate = n / prev;
-                if rate > 0.9 {
-                    return None;
-                }
-                self.theta = rate;
-            }
-            // Converged when the remaining error, estimated from the contraction rate,
-            // is a small fraction of the tolerance.
-            if n < 1e-3 || rate / (1.0 - rate) * n < KAPPA {
-                // Only a measured rate may ask for a new Jacobian.
-                return Some((y, if it > 0 { rate } else { 0.0 }));
-            }
-            prev = n;
-        }
-        None
+            Some(f)
+        } else {
+            None
+        };
+        Ok(TrBdf2 { h, newton, fsal })
     }
 
     /// Advances `x` from `t` by exactly `span` (several internal steps as needed).
@@ -284,7 +134,7 @@ where
         let mut k1 = match self.fsal.take() {
             Some(k) => k,
             None => {
-                self.stats.evaluations += 1;
+                self.newton.stats.evaluations += 1;
                 sys.rhs(x)
             }
         };
@@ -292,8 +142,8 @@ where
             return Err(StepFailure::NotFinite { t: *t });
         }
         let mut fresh_jac = false;
-        if !self.jac_valid {
-            self.update_jacobian(sys, x);
+        if !self.newton.jac_valid {
+            self.newton.update_jacobian(sys, x);
             fresh_jac = true;
         }
         while *t < t_end {
@@ -309,9 +159,9 @@ where
                 return Err(StepFailure::StepTooSmall { t: *t, h });
             }
             let hd = h * D;
-            if !self.factor(hd) {
+            if !self.newton.factor(hd) {
                 if !fresh_jac {
-                    self.update_jacobian(sys, x);
+                    self.newton.update_jacobian(sys, x);
                     fresh_jac = true;
                     continue;
                 }
@@ -320,19 +170,19 @@ where
             }
             // Stage 2 (trapezoidal rule to t + γh).
             let psi2 = &*x + &k1 * hd;
-            let stage2 = self.newton(sys, &psi2, &*x + &k1 * (2.0 * hd), hd, x, rtol);
+            let stage2 = self.newton.iterate(sys, &psi2, &*x + &k1 * (2.0 * hd), hd, x, rtol);
             let stage = stage2.and_then(|(y2, r2)| {
                 let k2 = (y2 - &psi2) / hd;
                 // Stage 3 (BDF2 to t + h).
                 let psi3 = &*x + (&k1 + &k2) * (W * h);
                 let guess = &psi3 + &k2 * hd;
-                self.newton(sys, &psi3, guess, hd, x, rtol).map(|(y3, r3)| (k2, y3, psi3, r2.max(r3)))
+                self.newton.iterate(sys, &psi3, guess, hd, x, rtol).map(|(y3, r3)| (k2, y3, psi3, r2.max(r3)))
             });
             let Some((k2, y3, psi3, rate)) = stage else {
-                self.stats.rejected += 1;
+                self.newton.stats.rejected += 1;
                 // Newton failed: refresh the Jacobian first, then shrink the step.
                 if !fresh_jac {
-                    self.update_jacobian(sys, x);
+                    self.newton.update_jacobian(sys, x);
                     fresh_jac = true;
                 } else {
                     self.h = 0.25 * h;
@@ -341,8 +191,8 @@ where
             };
             let k3 = (&y3 - psi3) / hd;
             let est = (&k1 * (B[0] - BHAT[0]) + &k2 * (B[1] - BHAT[1]) + &k3 * (B[2] - BHAT[2])) * h;
-            let est = self.solve(&est);
-            let err = self.norm(&est, x, &y3, rtol);
+            let est = self.newton.solve(&est);
+            let err = self.newton.norm(&est, x, &y3, rtol);
             if !err.is_finite() {
                 self.h = 0.25 * h;
                 if self.h < settings.min_step {
@@ -352,12 +202,12 @@ where
             }
             let factor = if err == 0.0 { 5.0 } else { (0.9 / err.cbrt()).clamp(0.2, 5.0) };
             if err > 1.0 {
-                self.stats.rejected += 1;
+                self.newton.stats.rejected += 1;
                 self.h = h * factor.min(0.9);
                 continue;
             }
             check(&y3).map_err(|reason| StepFailure::Invalid { t: *t + h, reason })?;
-            self.stats.steps += 1;
+            self.newton.stats.steps += 1;
             *x = y3;
             *t = if h == remaining { t_end } else { *t + h };
             k1 = k3;
@@ -366,10 +216,10 @@ where
                 self.h = h * factor;
             }
             if rate > 0.3 {
-                self.jac_valid = false;
+                self.newton.jac_valid = false;
             }
-            if !self.jac_valid && *t < t_end {
-                self.update_jacobian(sys, x);
+            if !self.newton.jac_valid && *t < t_end {
+                self.newton.update_jacobian(sys, x);
                 fresh_jac = true;
             } else {
                 fresh_jac = false;

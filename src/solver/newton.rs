@@ -1,0 +1,192 @@
+//! Simplified Newton iterations for the stage equations of the implicit integrators
+//! (TR-BDF2, BDF2): Y − c f(Y) = ψ, with a finite-difference Jacobian reused over
+//! steps, the LU factors of I − c J kept for the last c, and the contraction rate
+//! remembered between solves (Hairer & Wanner, *Solving ODEs II*, §IV.8).
+
+use super::lu::Lu;
+use super::OdeSystem;
+use nalgebra::allocator::Allocator;
+use nalgebra::{DefaultAllocator, Dim, OMatrix, OVector};
+use railfmu_fmi::state::{StateReader, StateWriter};
+
+const MAX_NEWTON: usize = 7;
+/// The finite-difference increments of the Jacobian are 1e-7 of a component or of
+/// this multiple of its error scale: well above the noise of an iterative model (a
+/// contact search converged to 1e-9 m), well below the scale of its nonlinearity.
+const FD_SCALE: f64 = 100.0;
+/// Newton stops when the estimated remaining error θ/(1−θ)·‖Δ‖ is below this
+/// fraction of the tolerance (Hairer & Wanner §IV.8, κ).
+const KAPPA: f64 = 0.03;
+
+/// What an integrator has done since it was made or restored.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Statistics {
+    /// Evaluations of the right-hand side (those of the Jacobians included).
+    pub evaluations: u64,
+    /// Accepted steps.
+    pub steps: u64,
+    /// Steps rejected by the error estimate or a failed Newton solve.
+    pub rejected: u64,
+    /// Finite-difference Jacobians.
+    pub jacobians: u64,
+}
+
+/// The Newton solver's memory over a state of dimension `Dm`: part of the FMU state
+/// ([`Self::write`]), so that a restored run continues bit-identically.
+#[derive(Clone, Debug)]
+pub struct Newton<Dm: Dim>
+where
+    DefaultAllocator: Allocator<Dm> + Allocator<Dm, Dm>,
+{
+    /// Jacobian ∂f/∂x, reused over steps while Newton converges well.
+    jac: OMatrix<f64, Dm, Dm>,
+    pub(super) jac_valid: bool,
+    /// Per-component absolute scale: atol_i = rtol · scale_i.
+    pub(super) scale: OVector<f64, Dm>,
+    /// LU factors of I − c J for the c they were made for (derived, not serialized).
+    lu: Option<(f64, Lu<Dm>)>,
+    /// The contraction rate θ of the last solve that measured one: with it a first
+    /// correction already small enough ends the iteration after one evaluation. It
+    /// relaxes towards 1 at every solve that does not measure it, so that a stale
+    /// estimate soon forces a second iteration.
+    theta: f64,
+    /// Work done so far (diagnostics, not part of the state).
+    pub(super) stats: Statistics,
+}
+
+impl<Dm: Dim> Newton<Dm>
+where
+    DefaultAllocator: Allocator<Dm> + Allocator<Dm, Dm>,
+{
+    pub fn new(scale: OVector<f64, Dm>) -> Self {
+        let (rows, _) = scale.shape_generic();
+        Newton { jac: OMatrix::zeros_generic(rows, rows), jac_valid: false, scale, lu: None, theta: 1.0, stats: Statistics::default() }
+    }
+
+    /// Writes the Jacobian, its validity and the contraction rate.
+    pub fn write(&self, w: &mut StateWriter) {
+        w.bool(self.jac_valid);
+        w.f64(self.theta);
+        // A multibody Jacobian is mostly zeros (bodies couple through their elements
+        // only): a bitmap of the entries that are not +0.0, then their values, keeps
+        // the FMU state small and exact.
+        let jac = self.jac.as_slice();
+        let mut bits = vec![0u8; jac.len().div_ceil(8)];
+        for (i, v) in jac.iter().enumerate() {
+            if v.to_bits() != 0 {
+                bits[i / 8] |= 1 << (i % 8);
+            }
+        }
+        w.bytes(&bits);
+        for v in jac.iter().filter(|v| v.to_bits() != 0) {
+            w.f64(*v);
+        }
+    }
+
+    /// Restores what [`Self::write`] wrote, for a state of the dimension of `scale`.
+    pub fn read(scale: OVector<f64, Dm>, r: &mut StateReader) -> Result<Self, String> {
+        let mut s = Newton::new(scale);
+        s.jac_valid = r.bool()?;
+        s.theta = r.f64()?;
+        if !(0.0..=1.0).contains(&s.theta) {
+            return Err(format!("Newton contraction rate {} in the state is outside [0, 1]", s.theta));
+        }
+        let jac = s.jac.as_mut_slice();
+        let bits = r.bytes()?;
+        if bits.len() != jac.len().div_ceil(8) {
+            return Err(format!("the FMU state's Jacobian has a map of {} bytes, {} expected", bits.len(), jac.len().div_ceil(8)));
+        }
+        for (i, v) in jac.iter_mut().enumerate() {
+            *v = if bits[i / 8] & (1 << (i % 8)) != 0 { r.f64()? } else { 0.0 };
+        }
+        if !jac.iter().all(|v| v.is_finite()) {
+            return Err("the FMU state holds a Jacobian that is not finite".into());
+        }
+        Ok(s)
+    }
+
+    /// Forward differences about f(x) itself: a reused stage derivative differs from
+    /// f(x) by the Newton residual over c, which the division by δ would amplify.
+    pub fn update_jacobian<S: OdeSystem<Dm>>(&mut self, sys: &S, x: &OVector<f64, Dm>) {
+        self.stats.jacobians += 1;
+        self.stats.evaluations += x.len() as u64 + 1;
+        let f0 = sys.rhs(x);
+        let mut xp = x.clone();
+        for j in 0..x.len() {
+            let delta = 1e-7 * x[j].abs().max(FD_SCALE * self.scale[j]);
+            xp[j] = x[j] + delta;
+            let fp = sys.rhs(&xp);
+            xp[j] = x[j];
+            self.jac.set_column(j, &((fp - &f0) / delta));
+        }
+        self.jac_valid = true;
+        self.lu = None;
+        // A new Jacobian: its contraction rate is unknown.
+        self.theta = 1.0;
+    }
+
+    /// Factors I − c J (kept while c stays the same); false when it is singular.
+    pub fn factor(&mut self, c: f64) -> bool {
+        if let Some((l, _)) = &self.lu {
+            if *l == c {
+                return true;
+            }
+        }
+        let (rows, _) = self.scale.shape_generic();
+        let m = OMatrix::<f64, Dm, Dm>::identity_generic(rows, rows) - &self.jac * c;
+        self.lu = Lu::new(m).map(|lu| (c, lu));
+        self.lu.is_some()
+    }
+
+    /// (I − c J)⁻¹ r with the factors of the last [`Self::factor`].
+    pub fn solve(&self, r: &OVector<f64, Dm>) -> OVector<f64, Dm> {
+        self.lu.as_ref().expect("factorised").1.solve(r)
+    }
+
+    /// The RMS norm of `v` in units of the tolerance at the larger of x0 and x1.
+    pub fn norm(&self, v: &OVector<f64, Dm>, x0: &OVector<f64, Dm>, x1: &OVector<f64, Dm>, rtol: f64) -> f64 {
+        let n = v.len();
+        let mut s = 0.0;
+        for i in 0..n {
+            let sc = rtol * (self.scale[i] + x0[i].abs().max(x1[i].abs()));
+            s += (v[i] / sc).powi(2);
+        }
+        (s / n as f64).sqrt()
+    }
+
+    /// Solves Y − c f(Y) = ψ by simplified Newton from `y` (factors of I − c J in
+    /// place); returns the iterate and the convergence rate (0 when one correction
+    /// sufficed), or None when it diverges.
+    pub fn iterate<S: OdeSystem<Dm>>(&mut self, sys: &S, psi: &OVector<f64, Dm>, mut y: OVector<f64, Dm>, c: f64, x0: &OVector<f64, Dm>, rtol: f64) -> Option<(OVector<f64, Dm>, f64)> {
+        let mut prev = f64::INFINITY;
+        // The rate remembered from earlier solves, relaxed towards 1 (Hairer's
+        // faccon = max(faccon, uround)^0.8).
+        let mut rate: f64 = self.theta.max(1e-4).powf(0.8).min(0.9);
+        self.theta = rate;
+        for it in 0..MAX_NEWTON {
+            self.stats.evaluations += 1;
+            let g = &y - sys.rhs(&y) * c - psi;
+            let dy = self.solve(&(-g));
+            y += &dy;
+            let n = self.norm(&dy, x0, &y, rtol);
+            if !n.is_finite() {
+                return None;
+            }
+            if it > 0 {
+                rate = n / prev;
+                if rate > 0.9 {
+                    return None;
+                }
+                self.theta = rate;
+            }
+            // Converged when the remaining error, estimated from the contraction rate,
+            // is a small fraction of the tolerance.
+            if n < 1e-3 || rate / (1.0 - rate) * n < KAPPA {
+                // Only a measured rate may ask for a new Jacobian.
+                return Some((y, if it > 0 { rate } else { 0.0 }));
+            }
+            prev = n;
+        }
+        None
+    }
+}
