@@ -2,7 +2,8 @@
 //! the FMI layer drives it (no dlopen, no Python): initialize, then `do_step` with a
 //! communication step of 1 ms and the outputs updated after each, as a master reads
 //! them. `RAILFMU_BENCH_SECONDS` (default 5) simulated seconds per scenario;
-//! `RAILFMU_BENCH_FILTER` runs only the scenarios whose label contains it.
+//! `RAILFMU_BENCH_FILTER` runs only the scenarios whose label contains it;
+//! `RAILFMU_BENCH_METHOD` (BDF2, TR-BDF2) sets `solver.method` in every scenario.
 //!
 //! ```text
 //! cargo bench --bench vehicle
@@ -20,7 +21,8 @@ fn run(label: &str, settings: &[(&str, Value)], seconds: f64, step: f64) {
     }
     let info = RailVehicle::info();
     let mut values = Values::from_start(&info.variables);
-    for (name, v) in settings {
+    let method = std::env::var("RAILFMU_BENCH_METHOD").ok().map(|m| ("solver.method", Value::String(m)));
+    for (name, v) in settings.iter().chain(method.as_ref()) {
         let var = info.variables.iter().find(|x| x.name == *name).unwrap_or_else(|| panic!("no variable {name}"));
         values.put(var.value_reference, v.clone());
     }

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="RailVehicle" guid="{4fd9eb75-ebf6-6fb8-3ee2-63aa025a0208}" description="Full railway vehicle (carbody, bogies, wheelsets, suspensions from a vehicle file; Manchester benchmark vehicle 1 by default) on real wheel/rail profiles, in trajectory coordinates by the embedding technique (Shabana)" author="railfmu" version="0.1.0" generationTool="railfmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="RailVehicle" guid="{9c802aa2-dfc0-f573-0902-0dae1ff1790d}" description="Full railway vehicle (carbody, bogies, wheelsets, suspensions from a vehicle file; Manchester benchmark vehicle 1 by default) on real wheel/rail profiles, in trajectory coordinates by the embedding technique (Shabana)" author="railfmu" version="0.1.0" generationTool="railfmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="RailVehicle" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -305,746 +305,749 @@
       <Real declaredType="Time" unit="s" min="1e-6" max="1" start="0.01"/>
     </ScalarVariable>
     <!-- index 52 -->
-    <ScalarVariable name="derailment.flange_angle" valueReference="51" description="Flange angle of the wheel profile on its rail (largest contact angle of the contact table), for Nadal&apos;s limit" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real declaredType="Angle" unit="rad"/>
+    <ScalarVariable name="solver.method" valueReference="51" description="Implicit integrator: BDF2 (variable-step, one implicit stage per step: one evaluation of the equations per step once Newton&apos;s rate is known) or TR-BDF2 (two stages per step, L-stable)" causality="parameter" variability="fixed" initial="exact">
+      <String start="BDF2"/>
     </ScalarVariable>
     <!-- index 53 -->
-    <ScalarVariable name="contact.a" valueReference="52" description="Contact ellipse semi-axis along the rolling direction of the centred wheelset 1 under its static load" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real declaredType="Length" unit="m" displayUnit="mm"/>
+    <ScalarVariable name="derailment.flange_angle" valueReference="52" description="Flange angle of the wheel profile on its rail (largest contact angle of the contact table), for Nadal&apos;s limit" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real declaredType="Angle" unit="rad"/>
     </ScalarVariable>
     <!-- index 54 -->
-    <ScalarVariable name="contact.b" valueReference="53" description="Contact ellipse semi-axis across the rolling direction, as contact.a" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="contact.a" valueReference="53" description="Contact ellipse semi-axis along the rolling direction of the centred wheelset 1 under its static load" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real declaredType="Length" unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- index 55 -->
-    <ScalarVariable name="creep.f11" valueReference="54" description="Kalker&apos;s longitudinal creep coefficient G a b C11 of that ellipse" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real declaredType="CreepCoefficient" unit="N" displayUnit="MN"/>
+    <ScalarVariable name="contact.b" valueReference="54" description="Contact ellipse semi-axis across the rolling direction, as contact.a" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real declaredType="Length" unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- index 56 -->
-    <ScalarVariable name="creep.f22" valueReference="55" description="Kalker&apos;s lateral creep coefficient G a b C22" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="creep.f11" valueReference="55" description="Kalker&apos;s longitudinal creep coefficient G a b C11 of that ellipse" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real declaredType="CreepCoefficient" unit="N" displayUnit="MN"/>
     </ScalarVariable>
     <!-- index 57 -->
-    <ScalarVariable name="creep.f23" valueReference="56" description="Kalker&apos;s lateral/spin creep coefficient G (ab)^1.5 C23" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real declaredType="CreepMomentCoefficient" unit="N.m" displayUnit="kN.m"/>
+    <ScalarVariable name="creep.f22" valueReference="56" description="Kalker&apos;s lateral creep coefficient G a b C22" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real declaredType="CreepCoefficient" unit="N" displayUnit="MN"/>
     </ScalarVariable>
     <!-- index 58 -->
-    <ScalarVariable name="creep.f33" valueReference="57" description="Kalker&apos;s spin creep coefficient G (ab)^2 C33 [N m^2]" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="creep.f23" valueReference="57" description="Kalker&apos;s lateral/spin creep coefficient G (ab)^1.5 C23" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real declaredType="CreepMomentCoefficient" unit="N.m" displayUnit="kN.m"/>
     </ScalarVariable>
     <!-- index 59 -->
-    <ScalarVariable name="vehicle.wheelsets" valueReference="58" description="Number of wheelsets of the vehicle (outputs of further wheelsets stay zero)" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Integer/>
+    <ScalarVariable name="creep.f33" valueReference="58" description="Kalker&apos;s spin creep coefficient G (ab)^2 C33 [N m^2]" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real declaredType="CreepMomentCoefficient" unit="N.m" displayUnit="kN.m"/>
     </ScalarVariable>
     <!-- index 60 -->
-    <ScalarVariable name="wheelset[1].y" valueReference="59" description="Lateral displacement relative to the track centreline, positive to the left" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="Length" unit="m" displayUnit="mm"/>
+    <ScalarVariable name="vehicle.wheelsets" valueReference="59" description="Number of wheelsets of the vehicle (outputs of further wheelsets stay zero)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Integer/>
     </ScalarVariable>
     <!-- index 61 -->
-    <ScalarVariable name="wheelset[1].yaw" valueReference="60" description="Yaw angle relative to the track (the angle of attack)" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="Angle" unit="rad"/>
+    <ScalarVariable name="wheelset[1].y" valueReference="60" description="Lateral displacement relative to the track centreline, positive to the left" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Length" unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- index 62 -->
-    <ScalarVariable name="wheelset[1].roll" valueReference="61" description="Roll angle relative to the track plane, positive left side up" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[1].yaw" valueReference="61" description="Yaw angle relative to the track (the angle of attack)" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Angle" unit="rad"/>
     </ScalarVariable>
     <!-- index 63 -->
-    <ScalarVariable name="wheelset[1].omega" valueReference="62" description="Angular velocity of the wheels about the axle (for a traction model)" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="AngularVelocity" unit="rad/s"/>
+    <ScalarVariable name="wheelset[1].roll" valueReference="62" description="Roll angle relative to the track plane, positive left side up" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Angle" unit="rad"/>
     </ScalarVariable>
     <!-- index 64 -->
-    <ScalarVariable name="wheelset[1].sumY" valueReference="63" description="Sum of the lateral rail forces on the wheelset (the track-shifting force, opposite sign)" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="Force" unit="N" displayUnit="kN"/>
+    <ScalarVariable name="wheelset[1].omega" valueReference="63" description="Angular velocity of the wheels about the axle (for a traction model)" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="AngularVelocity" unit="rad/s"/>
     </ScalarVariable>
     <!-- index 65 -->
-    <ScalarVariable name="wheelset[1].prudhomme_limit" valueReference="64" description="Prud&apos;homme&apos;s limit of the track-shifting force, 10 kN + P0/3 with P0 the static axle load" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="wheelset[1].sumY" valueReference="64" description="Sum of the lateral rail forces on the wheelset (the track-shifting force, opposite sign)" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Force" unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 66 -->
-    <ScalarVariable name="wheelset[1].prudhomme_margin" valueReference="65" description="Prud&apos;homme&apos;s limit minus |sumY|" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[1].prudhomme_limit" valueReference="65" description="Prud&apos;homme&apos;s limit of the track-shifting force, 10 kN + P0/3 with P0 the static axle load" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real declaredType="Force" unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 67 -->
-    <ScalarVariable name="wheelset[1].left.N" valueReference="66" description="Normal force of the rail on the wheel" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[1].prudhomme_margin" valueReference="66" description="Prud&apos;homme&apos;s limit minus |sumY|" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Force" unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 68 -->
-    <ScalarVariable name="wheelset[1].left.Y" valueReference="67" description="Lateral force of the rail on the wheel, track frame, positive to the left" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[1].left.N" valueReference="67" description="Normal force of the rail on the wheel" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Force" unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 69 -->
-    <ScalarVariable name="wheelset[1].left.Q" valueReference="68" description="Vertical force of the rail on the wheel, track frame, positive upwards (wheel load)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[1].left.Y" valueReference="68" description="Lateral force of the rail on the wheel, track frame, positive to the left" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Force" unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 70 -->
-    <ScalarVariable name="wheelset[1].left.Fx" valueReference="69" description="Longitudinal creep force of the rail on the wheel, positive forwards" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[1].left.Q" valueReference="69" description="Vertical force of the rail on the wheel, track frame, positive upwards (wheel load)" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Force" unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 71 -->
-    <ScalarVariable name="wheelset[1].left.YQ" valueReference="70" description="Derailment quotient Y/Q, positive when the wheel pushes its rail outwards" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="Ratio" unit="1"/>
-    </ScalarVariable>
-    <!-- index 72 -->
-    <ScalarVariable name="wheelset[1].left.contact_angle" valueReference="71" description="Contact angle, positive when the normal force on the wheel points towards the track centre" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="Angle" unit="rad"/>
-    </ScalarVariable>
-    <!-- index 73 -->
-    <ScalarVariable name="wheelset[1].left.r" valueReference="72" description="Rolling radius at the contact point" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="Length" unit="m" displayUnit="mm"/>
-    </ScalarVariable>
-    <!-- index 74 -->
-    <ScalarVariable name="wheelset[1].left.flange.N" valueReference="73" description="Normal force of a second (flange) contact point (zero with the constraint contact, which keeps one point per wheel)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[1].left.Fx" valueReference="70" description="Longitudinal creep force of the rail on the wheel, positive forwards" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Force" unit="N" displayUnit="kN"/>
     </ScalarVariable>
-    <!-- index 75 -->
-    <ScalarVariable name="wheelset[1].left.points" valueReference="74" description="Number of contact points of the wheel within 0.1 mm of touching" causality="output" variability="discrete" initial="calculated">
-      <Integer/>
-    </ScalarVariable>
-    <!-- index 76 -->
-    <ScalarVariable name="wheelset[1].left.creepage.x" valueReference="75" description="Longitudinal creepage" causality="output" variability="continuous" initial="calculated">
+    <!-- index 72 -->
+    <ScalarVariable name="wheelset[1].left.YQ" valueReference="71" description="Derailment quotient Y/Q, positive when the wheel pushes its rail outwards" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Ratio" unit="1"/>
     </ScalarVariable>
+    <!-- index 73 -->
+    <ScalarVariable name="wheelset[1].left.contact_angle" valueReference="72" description="Contact angle, positive when the normal force on the wheel points towards the track centre" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Angle" unit="rad"/>
+    </ScalarVariable>
+    <!-- index 74 -->
+    <ScalarVariable name="wheelset[1].left.r" valueReference="73" description="Rolling radius at the contact point" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Length" unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- index 75 -->
+    <ScalarVariable name="wheelset[1].left.flange.N" valueReference="74" description="Normal force of a second (flange) contact point (zero with the constraint contact, which keeps one point per wheel)" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Force" unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- index 76 -->
+    <ScalarVariable name="wheelset[1].left.points" valueReference="75" description="Number of contact points of the wheel within 0.1 mm of touching" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
     <!-- index 77 -->
-    <ScalarVariable name="wheelset[1].left.creepage.y" valueReference="76" description="Lateral creepage" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[1].left.creepage.x" valueReference="76" description="Longitudinal creepage" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Ratio" unit="1"/>
     </ScalarVariable>
     <!-- index 78 -->
-    <ScalarVariable name="wheelset[1].left.creepage.spin" valueReference="77" description="Spin creepage" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="SpinCreepage" unit="1/m"/>
-    </ScalarVariable>
-    <!-- index 79 -->
-    <ScalarVariable name="wheelset[1].left.dQQ" valueReference="78" description="Wheel unloading (Q0 - Q)/Q0, Q0 the static wheel load" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[1].left.creepage.y" valueReference="77" description="Lateral creepage" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Ratio" unit="1"/>
     </ScalarVariable>
+    <!-- index 79 -->
+    <ScalarVariable name="wheelset[1].left.creepage.spin" valueReference="78" description="Spin creepage" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="SpinCreepage" unit="1/m"/>
+    </ScalarVariable>
     <!-- index 80 -->
-    <ScalarVariable name="wheelset[1].left.nadal_limit" valueReference="79" description="Nadal&apos;s limit (tan d - mu)/(1 + mu tan d) at the current contact angle d" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[1].left.dQQ" valueReference="79" description="Wheel unloading (Q0 - Q)/Q0, Q0 the static wheel load" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Ratio" unit="1"/>
     </ScalarVariable>
     <!-- index 81 -->
-    <ScalarVariable name="wheelset[1].left.YQ_2m" valueReference="80" description="Y/Q as its sliding mean over the last 2 m travelled (EN 14363)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[1].left.nadal_limit" valueReference="80" description="Nadal&apos;s limit (tan d - mu)/(1 + mu tan d) at the current contact angle d" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Ratio" unit="1"/>
     </ScalarVariable>
     <!-- index 82 -->
-    <ScalarVariable name="wheelset[1].right.N" valueReference="81" description="Normal force of the rail on the wheel" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="Force" unit="N" displayUnit="kN"/>
+    <ScalarVariable name="wheelset[1].left.YQ_2m" valueReference="81" description="Y/Q as its sliding mean over the last 2 m travelled (EN 14363)" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Ratio" unit="1"/>
     </ScalarVariable>
     <!-- index 83 -->
-    <ScalarVariable name="wheelset[1].right.Y" valueReference="82" description="Lateral force of the rail on the wheel, track frame, positive to the left" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[1].right.N" valueReference="82" description="Normal force of the rail on the wheel" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Force" unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 84 -->
-    <ScalarVariable name="wheelset[1].right.Q" valueReference="83" description="Vertical force of the rail on the wheel, track frame, positive upwards (wheel load)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[1].right.Y" valueReference="83" description="Lateral force of the rail on the wheel, track frame, positive to the left" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Force" unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 85 -->
-    <ScalarVariable name="wheelset[1].right.Fx" valueReference="84" description="Longitudinal creep force of the rail on the wheel, positive forwards" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[1].right.Q" valueReference="84" description="Vertical force of the rail on the wheel, track frame, positive upwards (wheel load)" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Force" unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 86 -->
-    <ScalarVariable name="wheelset[1].right.YQ" valueReference="85" description="Derailment quotient Y/Q, positive when the wheel pushes its rail outwards" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="Ratio" unit="1"/>
-    </ScalarVariable>
-    <!-- index 87 -->
-    <ScalarVariable name="wheelset[1].right.contact_angle" valueReference="86" description="Contact angle, positive when the normal force on the wheel points towards the track centre" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="Angle" unit="rad"/>
-    </ScalarVariable>
-    <!-- index 88 -->
-    <ScalarVariable name="wheelset[1].right.r" valueReference="87" description="Rolling radius at the contact point" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="Length" unit="m" displayUnit="mm"/>
-    </ScalarVariable>
-    <!-- index 89 -->
-    <ScalarVariable name="wheelset[1].right.flange.N" valueReference="88" description="Normal force of a second (flange) contact point (zero with the constraint contact, which keeps one point per wheel)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[1].right.Fx" valueReference="85" description="Longitudinal creep force of the rail on the wheel, positive forwards" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Force" unit="N" displayUnit="kN"/>
     </ScalarVariable>
-    <!-- index 90 -->
-    <ScalarVariable name="wheelset[1].right.points" valueReference="89" description="Number of contact points of the wheel within 0.1 mm of touching" causality="output" variability="discrete" initial="calculated">
-      <Integer/>
-    </ScalarVariable>
-    <!-- index 91 -->
-    <ScalarVariable name="wheelset[1].right.creepage.x" valueReference="90" description="Longitudinal creepage" causality="output" variability="continuous" initial="calculated">
+    <!-- index 87 -->
+    <ScalarVariable name="wheelset[1].right.YQ" valueReference="86" description="Derailment quotient Y/Q, positive when the wheel pushes its rail outwards" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Ratio" unit="1"/>
     </ScalarVariable>
+    <!-- index 88 -->
+    <ScalarVariable name="wheelset[1].right.contact_angle" valueReference="87" description="Contact angle, positive when the normal force on the wheel points towards the track centre" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Angle" unit="rad"/>
+    </ScalarVariable>
+    <!-- index 89 -->
+    <ScalarVariable name="wheelset[1].right.r" valueReference="88" description="Rolling radius at the contact point" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Length" unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- index 90 -->
+    <ScalarVariable name="wheelset[1].right.flange.N" valueReference="89" description="Normal force of a second (flange) contact point (zero with the constraint contact, which keeps one point per wheel)" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Force" unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- index 91 -->
+    <ScalarVariable name="wheelset[1].right.points" valueReference="90" description="Number of contact points of the wheel within 0.1 mm of touching" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
     <!-- index 92 -->
-    <ScalarVariable name="wheelset[1].right.creepage.y" valueReference="91" description="Lateral creepage" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[1].right.creepage.x" valueReference="91" description="Longitudinal creepage" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Ratio" unit="1"/>
     </ScalarVariable>
     <!-- index 93 -->
-    <ScalarVariable name="wheelset[1].right.creepage.spin" valueReference="92" description="Spin creepage" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="SpinCreepage" unit="1/m"/>
-    </ScalarVariable>
-    <!-- index 94 -->
-    <ScalarVariable name="wheelset[1].right.dQQ" valueReference="93" description="Wheel unloading (Q0 - Q)/Q0, Q0 the static wheel load" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[1].right.creepage.y" valueReference="92" description="Lateral creepage" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Ratio" unit="1"/>
     </ScalarVariable>
+    <!-- index 94 -->
+    <ScalarVariable name="wheelset[1].right.creepage.spin" valueReference="93" description="Spin creepage" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="SpinCreepage" unit="1/m"/>
+    </ScalarVariable>
     <!-- index 95 -->
-    <ScalarVariable name="wheelset[1].right.nadal_limit" valueReference="94" description="Nadal&apos;s limit (tan d - mu)/(1 + mu tan d) at the current contact angle d" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[1].right.dQQ" valueReference="94" description="Wheel unloading (Q0 - Q)/Q0, Q0 the static wheel load" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Ratio" unit="1"/>
     </ScalarVariable>
     <!-- index 96 -->
-    <ScalarVariable name="wheelset[1].right.YQ_2m" valueReference="95" description="Y/Q as its sliding mean over the last 2 m travelled (EN 14363)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[1].right.nadal_limit" valueReference="95" description="Nadal&apos;s limit (tan d - mu)/(1 + mu tan d) at the current contact angle d" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Ratio" unit="1"/>
     </ScalarVariable>
     <!-- index 97 -->
-    <ScalarVariable name="wheelset[2].y" valueReference="96" description="Lateral displacement relative to the track centreline, positive to the left" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="Length" unit="m" displayUnit="mm"/>
+    <ScalarVariable name="wheelset[1].right.YQ_2m" valueReference="96" description="Y/Q as its sliding mean over the last 2 m travelled (EN 14363)" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Ratio" unit="1"/>
     </ScalarVariable>
     <!-- index 98 -->
-    <ScalarVariable name="wheelset[2].yaw" valueReference="97" description="Yaw angle relative to the track (the angle of attack)" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="Angle" unit="rad"/>
+    <ScalarVariable name="wheelset[2].y" valueReference="97" description="Lateral displacement relative to the track centreline, positive to the left" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Length" unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- index 99 -->
-    <ScalarVariable name="wheelset[2].roll" valueReference="98" description="Roll angle relative to the track plane, positive left side up" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[2].yaw" valueReference="98" description="Yaw angle relative to the track (the angle of attack)" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Angle" unit="rad"/>
     </ScalarVariable>
     <!-- index 100 -->
-    <ScalarVariable name="wheelset[2].omega" valueReference="99" description="Angular velocity of the wheels about the axle (for a traction model)" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="AngularVelocity" unit="rad/s"/>
+    <ScalarVariable name="wheelset[2].roll" valueReference="99" description="Roll angle relative to the track plane, positive left side up" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Angle" unit="rad"/>
     </ScalarVariable>
     <!-- index 101 -->
-    <ScalarVariable name="wheelset[2].sumY" valueReference="100" description="Sum of the lateral rail forces on the wheelset (the track-shifting force, opposite sign)" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="Force" unit="N" displayUnit="kN"/>
+    <ScalarVariable name="wheelset[2].omega" valueReference="100" description="Angular velocity of the wheels about the axle (for a traction model)" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="AngularVelocity" unit="rad/s"/>
     </ScalarVariable>
     <!-- index 102 -->
-    <ScalarVariable name="wheelset[2].prudhomme_limit" valueReference="101" description="Prud&apos;homme&apos;s limit of the track-shifting force, 10 kN + P0/3 with P0 the static axle load" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="wheelset[2].sumY" valueReference="101" description="Sum of the lateral rail forces on the wheelset (the track-shifting force, opposite sign)" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Force" unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 103 -->
-    <ScalarVariable name="wheelset[2].prudhomme_margin" valueReference="102" description="Prud&apos;homme&apos;s limit minus |sumY|" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[2].prudhomme_limit" valueReference="102" description="Prud&apos;homme&apos;s limit of the track-shifting force, 10 kN + P0/3 with P0 the static axle load" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real declaredType="Force" unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 104 -->
-    <ScalarVariable name="wheelset[2].left.N" valueReference="103" description="Normal force of the rail on the wheel" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[2].prudhomme_margin" valueReference="103" description="Prud&apos;homme&apos;s limit minus |sumY|" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Force" unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 105 -->
-    <ScalarVariable name="wheelset[2].left.Y" valueReference="104" description="Lateral force of the rail on the wheel, track frame, positive to the left" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[2].left.N" valueReference="104" description="Normal force of the rail on the wheel" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Force" unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 106 -->
-    <ScalarVariable name="wheelset[2].left.Q" valueReference="105" description="Vertical force of the rail on the wheel, track frame, positive upwards (wheel load)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[2].left.Y" valueReference="105" description="Lateral force of the rail on the wheel, track frame, positive to the left" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Force" unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 107 -->
-    <ScalarVariable name="wheelset[2].left.Fx" valueReference="106" description="Longitudinal creep force of the rail on the wheel, positive forwards" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[2].left.Q" valueReference="106" description="Vertical force of the rail on the wheel, track frame, positive upwards (wheel load)" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Force" unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 108 -->
-    <ScalarVariable name="wheelset[2].left.YQ" valueReference="107" description="Derailment quotient Y/Q, positive when the wheel pushes its rail outwards" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="Ratio" unit="1"/>
-    </ScalarVariable>
-    <!-- index 109 -->
-    <ScalarVariable name="wheelset[2].left.contact_angle" valueReference="108" description="Contact angle, positive when the normal force on the wheel points towards the track centre" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="Angle" unit="rad"/>
-    </ScalarVariable>
-    <!-- index 110 -->
-    <ScalarVariable name="wheelset[2].left.r" valueReference="109" description="Rolling radius at the contact point" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="Length" unit="m" displayUnit="mm"/>
-    </ScalarVariable>
-    <!-- index 111 -->
-    <ScalarVariable name="wheelset[2].left.flange.N" valueReference="110" description="Normal force of a second (flange) contact point (zero with the constraint contact, which keeps one point per wheel)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[2].left.Fx" valueReference="107" description="Longitudinal creep force of the rail on the wheel, positive forwards" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Force" unit="N" displayUnit="kN"/>
     </ScalarVariable>
-    <!-- index 112 -->
-    <ScalarVariable name="wheelset[2].left.points" valueReference="111" description="Number of contact points of the wheel within 0.1 mm of touching" causality="output" variability="discrete" initial="calculated">
-      <Integer/>
-    </ScalarVariable>
-    <!-- index 113 -->
-    <ScalarVariable name="wheelset[2].left.creepage.x" valueReference="112" description="Longitudinal creepage" causality="output" variability="continuous" initial="calculated">
+    <!-- index 109 -->
+    <ScalarVariable name="wheelset[2].left.YQ" valueReference="108" description="Derailment quotient Y/Q, positive when the wheel pushes its rail outwards" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Ratio" unit="1"/>
     </ScalarVariable>
+    <!-- index 110 -->
+    <ScalarVariable name="wheelset[2].left.contact_angle" valueReference="109" description="Contact angle, positive when the normal force on the wheel points towards the track centre" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Angle" unit="rad"/>
+    </ScalarVariable>
+    <!-- index 111 -->
+    <ScalarVariable name="wheelset[2].left.r" valueReference="110" description="Rolling radius at the contact point" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Length" unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- index 112 -->
+    <ScalarVariable name="wheelset[2].left.flange.N" valueReference="111" description="Normal force of a second (flange) contact point (zero with the constraint contact, which keeps one point per wheel)" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Force" unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- index 113 -->
+    <ScalarVariable name="wheelset[2].left.points" valueReference="112" description="Number of contact points of the wheel within 0.1 mm of touching" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
     <!-- index 114 -->
-    <ScalarVariable name="wheelset[2].left.creepage.y" valueReference="113" description="Lateral creepage" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[2].left.creepage.x" valueReference="113" description="Longitudinal creepage" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Ratio" unit="1"/>
     </ScalarVariable>
     <!-- index 115 -->
-    <ScalarVariable name="wheelset[2].left.creepage.spin" valueReference="114" description="Spin creepage" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="SpinCreepage" unit="1/m"/>
-    </ScalarVariable>
-    <!-- index 116 -->
-    <ScalarVariable name="wheelset[2].left.dQQ" valueReference="115" description="Wheel unloading (Q0 - Q)/Q0, Q0 the static wheel load" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[2].left.creepage.y" valueReference="114" description="Lateral creepage" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Ratio" unit="1"/>
     </ScalarVariable>
+    <!-- index 116 -->
+    <ScalarVariable name="wheelset[2].left.creepage.spin" valueReference="115" description="Spin creepage" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="SpinCreepage" unit="1/m"/>
+    </ScalarVariable>
     <!-- index 117 -->
-    <ScalarVariable name="wheelset[2].left.nadal_limit" valueReference="116" description="Nadal&apos;s limit (tan d - mu)/(1 + mu tan d) at the current contact angle d" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[2].left.dQQ" valueReference="116" description="Wheel unloading (Q0 - Q)/Q0, Q0 the static wheel load" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Ratio" unit="1"/>
     </ScalarVariable>
     <!-- index 118 -->
-    <ScalarVariable name="wheelset[2].left.YQ_2m" valueReference="117" description="Y/Q as its sliding mean over the last 2 m travelled (EN 14363)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[2].left.nadal_limit" valueReference="117" description="Nadal&apos;s limit (tan d - mu)/(1 + mu tan d) at the current contact angle d" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Ratio" unit="1"/>
     </ScalarVariable>
     <!-- index 119 -->
-    <ScalarVariable name="wheelset[2].right.N" valueReference="118" description="Normal force of the rail on the wheel" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="Force" unit="N" displayUnit="kN"/>
+    <ScalarVariable name="wheelset[2].left.YQ_2m" valueReference="118" description="Y/Q as its sliding mean over the last 2 m travelled (EN 14363)" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Ratio" unit="1"/>
     </ScalarVariable>
     <!-- index 120 -->
-    <ScalarVariable name="wheelset[2].right.Y" valueReference="119" description="Lateral force of the rail on the wheel, track frame, positive to the left" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[2].right.N" valueReference="119" description="Normal force of the rail on the wheel" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Force" unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 121 -->
-    <ScalarVariable name="wheelset[2].right.Q" valueReference="120" description="Vertical force of the rail on the wheel, track frame, positive upwards (wheel load)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[2].right.Y" valueReference="120" description="Lateral force of the rail on the wheel, track frame, positive to the left" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Force" unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 122 -->
-    <ScalarVariable name="wheelset[2].right.Fx" valueReference="121" description="Longitudinal creep force of the rail on the wheel, positive forwards" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[2].right.Q" valueReference="121" description="Vertical force of the rail on the wheel, track frame, positive upwards (wheel load)" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Force" unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 123 -->
-    <ScalarVariable name="wheelset[2].right.YQ" valueReference="122" description="Derailment quotient Y/Q, positive when the wheel pushes its rail outwards" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="Ratio" unit="1"/>
-    </ScalarVariable>
-    <!-- index 124 -->
-    <ScalarVariable name="wheelset[2].right.contact_angle" valueReference="123" description="Contact angle, positive when the normal force on the wheel points towards the track centre" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="Angle" unit="rad"/>
-    </ScalarVariable>
-    <!-- index 125 -->
-    <ScalarVariable name="wheelset[2].right.r" valueReference="124" description="Rolling radius at the contact point" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="Length" unit="m" displayUnit="mm"/>
-    </ScalarVariable>
-    <!-- index 126 -->
-    <ScalarVariable name="wheelset[2].right.flange.N" valueReference="125" description="Normal force of a second (flange) contact point (zero with the constraint contact, which keeps one point per wheel)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[2].right.Fx" valueReference="122" description="Longitudinal creep force of the rail on the wheel, positive forwards" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Force" unit="N" displayUnit="kN"/>
     </ScalarVariable>
-    <!-- index 127 -->
-    <ScalarVariable name="wheelset[2].right.points" valueReference="126" description="Number of contact points of the wheel within 0.1 mm of touching" causality="output" variability="discrete" initial="calculated">
-      <Integer/>
-    </ScalarVariable>
-    <!-- index 128 -->
-    <ScalarVariable name="wheelset[2].right.creepage.x" valueReference="127" description="Longitudinal creepage" causality="output" variability="continuous" initial="calculated">
+    <!-- index 124 -->
+    <ScalarVariable name="wheelset[2].right.YQ" valueReference="123" description="Derailment quotient Y/Q, positive when the wheel pushes its rail outwards" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Ratio" unit="1"/>
     </ScalarVariable>
+    <!-- index 125 -->
+    <ScalarVariable name="wheelset[2].right.contact_angle" valueReference="124" description="Contact angle, positive when the normal force on the wheel points towards the track centre" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Angle" unit="rad"/>
+    </ScalarVariable>
+    <!-- index 126 -->
+    <ScalarVariable name="wheelset[2].right.r" valueReference="125" description="Rolling radius at the contact point" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Length" unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- index 127 -->
+    <ScalarVariable name="wheelset[2].right.flange.N" valueReference="126" description="Normal force of a second (flange) contact point (zero with the constraint contact, which keeps one point per wheel)" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Force" unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- index 128 -->
+    <ScalarVariable name="wheelset[2].right.points" valueReference="127" description="Number of contact points of the wheel within 0.1 mm of touching" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
     <!-- index 129 -->
-    <ScalarVariable name="wheelset[2].right.creepage.y" valueReference="128" description="Lateral creepage" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[2].right.creepage.x" valueReference="128" description="Longitudinal creepage" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Ratio" unit="1"/>
     </ScalarVariable>
     <!-- index 130 -->
-    <ScalarVariable name="wheelset[2].right.creepage.spin" valueReference="129" description="Spin creepage" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="SpinCreepage" unit="1/m"/>
-    </ScalarVariable>
-    <!-- index 131 -->
-    <ScalarVariable name="wheelset[2].right.dQQ" valueReference="130" description="Wheel unloading (Q0 - Q)/Q0, Q0 the static wheel load" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[2].right.creepage.y" valueReference="129" description="Lateral creepage" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Ratio" unit="1"/>
     </ScalarVariable>
+    <!-- index 131 -->
+    <ScalarVariable name="wheelset[2].right.creepage.spin" valueReference="130" description="Spin creepage" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="SpinCreepage" unit="1/m"/>
+    </ScalarVariable>
     <!-- index 132 -->
-    <ScalarVariable name="wheelset[2].right.nadal_limit" valueReference="131" description="Nadal&apos;s limit (tan d - mu)/(1 + mu tan d) at the current contact angle d" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[2].right.dQQ" valueReference="131" description="Wheel unloading (Q0 - Q)/Q0, Q0 the static wheel load" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Ratio" unit="1"/>
     </ScalarVariable>
     <!-- index 133 -->
-    <ScalarVariable name="wheelset[2].right.YQ_2m" valueReference="132" description="Y/Q as its sliding mean over the last 2 m travelled (EN 14363)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[2].right.nadal_limit" valueReference="132" description="Nadal&apos;s limit (tan d - mu)/(1 + mu tan d) at the current contact angle d" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Ratio" unit="1"/>
     </ScalarVariable>
     <!-- index 134 -->
-    <ScalarVariable name="wheelset[3].y" valueReference="133" description="Lateral displacement relative to the track centreline, positive to the left" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="Length" unit="m" displayUnit="mm"/>
+    <ScalarVariable name="wheelset[2].right.YQ_2m" valueReference="133" description="Y/Q as its sliding mean over the last 2 m travelled (EN 14363)" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Ratio" unit="1"/>
     </ScalarVariable>
     <!-- index 135 -->
-    <ScalarVariable name="wheelset[3].yaw" valueReference="134" description="Yaw angle relative to the track (the angle of attack)" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="Angle" unit="rad"/>
+    <ScalarVariable name="wheelset[3].y" valueReference="134" description="Lateral displacement relative to the track centreline, positive to the left" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Length" unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- index 136 -->
-    <ScalarVariable name="wheelset[3].roll" valueReference="135" description="Roll angle relative to the track plane, positive left side up" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[3].yaw" valueReference="135" description="Yaw angle relative to the track (the angle of attack)" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Angle" unit="rad"/>
     </ScalarVariable>
     <!-- index 137 -->
-    <ScalarVariable name="wheelset[3].omega" valueReference="136" description="Angular velocity of the wheels about the axle (for a traction model)" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="AngularVelocity" unit="rad/s"/>
+    <ScalarVariable name="wheelset[3].roll" valueReference="136" description="Roll angle relative to the track plane, positive left side up" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Angle" unit="rad"/>
     </ScalarVariable>
     <!-- index 138 -->
-    <ScalarVariable name="wheelset[3].sumY" valueReference="137" description="Sum of the lateral rail forces on the wheelset (the track-shifting force, opposite sign)" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="Force" unit="N" displayUnit="kN"/>
+    <ScalarVariable name="wheelset[3].omega" valueReference="137" description="Angular velocity of the wheels about the axle (for a traction model)" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="AngularVelocity" unit="rad/s"/>
     </ScalarVariable>
     <!-- index 139 -->
-    <ScalarVariable name="wheelset[3].prudhomme_limit" valueReference="138" description="Prud&apos;homme&apos;s limit of the track-shifting force, 10 kN + P0/3 with P0 the static axle load" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="wheelset[3].sumY" valueReference="138" description="Sum of the lateral rail forces on the wheelset (the track-shifting force, opposite sign)" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Force" unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 140 -->
-    <ScalarVariable name="wheelset[3].prudhomme_margin" valueReference="139" description="Prud&apos;homme&apos;s limit minus |sumY|" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[3].prudhomme_limit" valueReference="139" description="Prud&apos;homme&apos;s limit of the track-shifting force, 10 kN + P0/3 with P0 the static axle load" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real declaredType="Force" unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 141 -->
-    <ScalarVariable name="wheelset[3].left.N" valueReference="140" description="Normal force of the rail on the wheel" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[3].prudhomme_margin" valueReference="140" description="Prud&apos;homme&apos;s limit minus |sumY|" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Force" unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 142 -->
-    <ScalarVariable name="wheelset[3].left.Y" valueReference="141" description="Lateral force of the rail on the wheel, track frame, positive to the left" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[3].left.N" valueReference="141" description="Normal force of the rail on the wheel" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Force" unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 143 -->
-    <ScalarVariable name="wheelset[3].left.Q" valueReference="142" description="Vertical force of the rail on the wheel, track frame, positive upwards (wheel load)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[3].left.Y" valueReference="142" description="Lateral force of the rail on the wheel, track frame, positive to the left" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Force" unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 144 -->
-    <ScalarVariable name="wheelset[3].left.Fx" valueReference="143" description="Longitudinal creep force of the rail on the wheel, positive forwards" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[3].left.Q" valueReference="143" description="Vertical force of the rail on the wheel, track frame, positive upwards (wheel load)" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Force" unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 145 -->
-    <ScalarVariable name="wheelset[3].left.YQ" valueReference="144" description="Derailment quotient Y/Q, positive when the wheel pushes its rail outwards" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="Ratio" unit="1"/>
-    </ScalarVariable>
-    <!-- index 146 -->
-    <ScalarVariable name="wheelset[3].left.contact_angle" valueReference="145" description="Contact angle, positive when the normal force on the wheel points towards the track centre" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="Angle" unit="rad"/>
-    </ScalarVariable>
-    <!-- index 147 -->
-    <ScalarVariable name="wheelset[3].left.r" valueReference="146" description="Rolling radius at the contact point" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="Length" unit="m" displayUnit="mm"/>
-    </ScalarVariable>
-    <!-- index 148 -->
-    <ScalarVariable name="wheelset[3].left.flange.N" valueReference="147" description="Normal force of a second (flange) contact point (zero with the constraint contact, which keeps one point per wheel)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[3].left.Fx" valueReference="144" description="Longitudinal creep force of the rail on the wheel, positive forwards" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Force" unit="N" displayUnit="kN"/>
     </ScalarVariable>
-    <!-- index 149 -->
-    <ScalarVariable name="wheelset[3].left.points" valueReference="148" description="Number of contact points of the wheel within 0.1 mm of touching" causality="output" variability="discrete" initial="calculated">
-      <Integer/>
-    </ScalarVariable>
-    <!-- index 150 -->
-    <ScalarVariable name="wheelset[3].left.creepage.x" valueReference="149" description="Longitudinal creepage" causality="output" variability="continuous" initial="calculated">
+    <!-- index 146 -->
+    <ScalarVariable name="wheelset[3].left.YQ" valueReference="145" description="Derailment quotient Y/Q, positive when the wheel pushes its rail outwards" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Ratio" unit="1"/>
     </ScalarVariable>
+    <!-- index 147 -->
+    <ScalarVariable name="wheelset[3].left.contact_angle" valueReference="146" description="Contact angle, positive when the normal force on the wheel points towards the track centre" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Angle" unit="rad"/>
+    </ScalarVariable>
+    <!-- index 148 -->
+    <ScalarVariable name="wheelset[3].left.r" valueReference="147" description="Rolling radius at the contact point" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Length" unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- index 149 -->
+    <ScalarVariable name="wheelset[3].left.flange.N" valueReference="148" description="Normal force of a second (flange) contact point (zero with the constraint contact, which keeps one point per wheel)" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Force" unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- index 150 -->
+    <ScalarVariable name="wheelset[3].left.points" valueReference="149" description="Number of contact points of the wheel within 0.1 mm of touching" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
     <!-- index 151 -->
-    <ScalarVariable name="wheelset[3].left.creepage.y" valueReference="150" description="Lateral creepage" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[3].left.creepage.x" valueReference="150" description="Longitudinal creepage" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Ratio" unit="1"/>
     </ScalarVariable>
     <!-- index 152 -->
-    <ScalarVariable name="wheelset[3].left.creepage.spin" valueReference="151" description="Spin creepage" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="SpinCreepage" unit="1/m"/>
-    </ScalarVariable>
-    <!-- index 153 -->
-    <ScalarVariable name="wheelset[3].left.dQQ" valueReference="152" description="Wheel unloading (Q0 - Q)/Q0, Q0 the static wheel load" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[3].left.creepage.y" valueReference="151" description="Lateral creepage" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Ratio" unit="1"/>
     </ScalarVariable>
+    <!-- index 153 -->
+    <ScalarVariable name="wheelset[3].left.creepage.spin" valueReference="152" description="Spin creepage" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="SpinCreepage" unit="1/m"/>
+    </ScalarVariable>
     <!-- index 154 -->
-    <ScalarVariable name="wheelset[3].left.nadal_limit" valueReference="153" description="Nadal&apos;s limit (tan d - mu)/(1 + mu tan d) at the current contact angle d" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[3].left.dQQ" valueReference="153" description="Wheel unloading (Q0 - Q)/Q0, Q0 the static wheel load" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Ratio" unit="1"/>
     </ScalarVariable>
     <!-- index 155 -->
-    <ScalarVariable name="wheelset[3].left.YQ_2m" valueReference="154" description="Y/Q as its sliding mean over the last 2 m travelled (EN 14363)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[3].left.nadal_limit" valueReference="154" description="Nadal&apos;s limit (tan d - mu)/(1 + mu tan d) at the current contact angle d" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Ratio" unit="1"/>
     </ScalarVariable>
     <!-- index 156 -->
-    <ScalarVariable name="wheelset[3].right.N" valueReference="155" description="Normal force of the rail on the wheel" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="Force" unit="N" displayUnit="kN"/>
+    <ScalarVariable name="wheelset[3].left.YQ_2m" valueReference="155" description="Y/Q as its sliding mean over the last 2 m travelled (EN 14363)" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Ratio" unit="1"/>
     </ScalarVariable>
     <!-- index 157 -->
-    <ScalarVariable name="wheelset[3].right.Y" valueReference="156" description="Lateral force of the rail on the wheel, track frame, positive to the left" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[3].right.N" valueReference="156" description="Normal force of the rail on the wheel" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Force" unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 158 -->
-    <ScalarVariable name="wheelset[3].right.Q" valueReference="157" description="Vertical force of the rail on the wheel, track frame, positive upwards (wheel load)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[3].right.Y" valueReference="157" description="Lateral force of the rail on the wheel, track frame, positive to the left" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Force" unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 159 -->
-    <ScalarVariable name="wheelset[3].right.Fx" valueReference="158" description="Longitudinal creep force of the rail on the wheel, positive forwards" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[3].right.Q" valueReference="158" description="Vertical force of the rail on the wheel, track frame, positive upwards (wheel load)" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Force" unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 160 -->
-    <ScalarVariable name="wheelset[3].right.YQ" valueReference="159" description="Derailment quotient Y/Q, positive when the wheel pushes its rail outwards" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="Ratio" unit="1"/>
-    </ScalarVariable>
-    <!-- index 161 -->
-    <ScalarVariable name="wheelset[3].right.contact_angle" valueReference="160" description="Contact angle, positive when the normal force on the wheel points towards the track centre" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="Angle" unit="rad"/>
-    </ScalarVariable>
-    <!-- index 162 -->
-    <ScalarVariable name="wheelset[3].right.r" valueReference="161" description="Rolling radius at the contact point" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="Length" unit="m" displayUnit="mm"/>
-    </ScalarVariable>
-    <!-- index 163 -->
-    <ScalarVariable name="wheelset[3].right.flange.N" valueReference="162" description="Normal force of a second (flange) contact point (zero with the constraint contact, which keeps one point per wheel)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[3].right.Fx" valueReference="159" description="Longitudinal creep force of the rail on the wheel, positive forwards" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Force" unit="N" displayUnit="kN"/>
     </ScalarVariable>
-    <!-- index 164 -->
-    <ScalarVariable name="wheelset[3].right.points" valueReference="163" description="Number of contact points of the wheel within 0.1 mm of touching" causality="output" variability="discrete" initial="calculated">
-      <Integer/>
-    </ScalarVariable>
-    <!-- index 165 -->
-    <ScalarVariable name="wheelset[3].right.creepage.x" valueReference="164" description="Longitudinal creepage" causality="output" variability="continuous" initial="calculated">
+    <!-- index 161 -->
+    <ScalarVariable name="wheelset[3].right.YQ" valueReference="160" description="Derailment quotient Y/Q, positive when the wheel pushes its rail outwards" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Ratio" unit="1"/>
     </ScalarVariable>
+    <!-- index 162 -->
+    <ScalarVariable name="wheelset[3].right.contact_angle" valueReference="161" description="Contact angle, positive when the normal force on the wheel points towards the track centre" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Angle" unit="rad"/>
+    </ScalarVariable>
+    <!-- index 163 -->
+    <ScalarVariable name="wheelset[3].right.r" valueReference="162" description="Rolling radius at the contact point" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Length" unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- index 164 -->
+    <ScalarVariable name="wheelset[3].right.flange.N" valueReference="163" description="Normal force of a second (flange) contact point (zero with the constraint contact, which keeps one point per wheel)" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Force" unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- index 165 -->
+    <ScalarVariable name="wheelset[3].right.points" valueReference="164" description="Number of contact points of the wheel within 0.1 mm of touching" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
     <!-- index 166 -->
-    <ScalarVariable name="wheelset[3].right.creepage.y" valueReference="165" description="Lateral creepage" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[3].right.creepage.x" valueReference="165" description="Longitudinal creepage" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Ratio" unit="1"/>
     </ScalarVariable>
     <!-- index 167 -->
-    <ScalarVariable name="wheelset[3].right.creepage.spin" valueReference="166" description="Spin creepage" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="SpinCreepage" unit="1/m"/>
-    </ScalarVariable>
-    <!-- index 168 -->
-    <ScalarVariable name="wheelset[3].right.dQQ" valueReference="167" description="Wheel unloading (Q0 - Q)/Q0, Q0 the static wheel load" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[3].right.creepage.y" valueReference="166" description="Lateral creepage" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Ratio" unit="1"/>
     </ScalarVariable>
+    <!-- index 168 -->
+    <ScalarVariable name="wheelset[3].right.creepage.spin" valueReference="167" description="Spin creepage" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="SpinCreepage" unit="1/m"/>
+    </ScalarVariable>
     <!-- index 169 -->
-    <ScalarVariable name="wheelset[3].right.nadal_limit" valueReference="168" description="Nadal&apos;s limit (tan d - mu)/(1 + mu tan d) at the current contact angle d" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[3].right.dQQ" valueReference="168" description="Wheel unloading (Q0 - Q)/Q0, Q0 the static wheel load" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Ratio" unit="1"/>
     </ScalarVariable>
     <!-- index 170 -->
-    <ScalarVariable name="wheelset[3].right.YQ_2m" valueReference="169" description="Y/Q as its sliding mean over the last 2 m travelled (EN 14363)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[3].right.nadal_limit" valueReference="169" description="Nadal&apos;s limit (tan d - mu)/(1 + mu tan d) at the current contact angle d" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Ratio" unit="1"/>
     </ScalarVariable>
     <!-- index 171 -->
-    <ScalarVariable name="wheelset[4].y" valueReference="170" description="Lateral displacement relative to the track centreline, positive to the left" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="Length" unit="m" displayUnit="mm"/>
+    <ScalarVariable name="wheelset[3].right.YQ_2m" valueReference="170" description="Y/Q as its sliding mean over the last 2 m travelled (EN 14363)" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Ratio" unit="1"/>
     </ScalarVariable>
     <!-- index 172 -->
-    <ScalarVariable name="wheelset[4].yaw" valueReference="171" description="Yaw angle relative to the track (the angle of attack)" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="Angle" unit="rad"/>
+    <ScalarVariable name="wheelset[4].y" valueReference="171" description="Lateral displacement relative to the track centreline, positive to the left" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Length" unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- index 173 -->
-    <ScalarVariable name="wheelset[4].roll" valueReference="172" description="Roll angle relative to the track plane, positive left side up" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[4].yaw" valueReference="172" description="Yaw angle relative to the track (the angle of attack)" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Angle" unit="rad"/>
     </ScalarVariable>
     <!-- index 174 -->
-    <ScalarVariable name="wheelset[4].omega" valueReference="173" description="Angular velocity of the wheels about the axle (for a traction model)" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="AngularVelocity" unit="rad/s"/>
+    <ScalarVariable name="wheelset[4].roll" valueReference="173" description="Roll angle relative to the track plane, positive left side up" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Angle" unit="rad"/>
     </ScalarVariable>
     <!-- index 175 -->
-    <ScalarVariable name="wheelset[4].sumY" valueReference="174" description="Sum of the lateral rail forces on the wheelset (the track-shifting force, opposite sign)" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="Force" unit="N" displayUnit="kN"/>
+    <ScalarVariable name="wheelset[4].omega" valueReference="174" description="Angular velocity of the wheels about the axle (for a traction model)" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="AngularVelocity" unit="rad/s"/>
     </ScalarVariable>
     <!-- index 176 -->
-    <ScalarVariable name="wheelset[4].prudhomme_limit" valueReference="175" description="Prud&apos;homme&apos;s limit of the track-shifting force, 10 kN + P0/3 with P0 the static axle load" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="wheelset[4].sumY" valueReference="175" description="Sum of the lateral rail forces on the wheelset (the track-shifting force, opposite sign)" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Force" unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 177 -->
-    <ScalarVariable name="wheelset[4].prudhomme_margin" valueReference="176" description="Prud&apos;homme&apos;s limit minus |sumY|" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[4].prudhomme_limit" valueReference="176" description="Prud&apos;homme&apos;s limit of the track-shifting force, 10 kN + P0/3 with P0 the static axle load" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real declaredType="Force" unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 178 -->
-    <ScalarVariable name="wheelset[4].left.N" valueReference="177" description="Normal force of the rail on the wheel" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[4].prudhomme_margin" valueReference="177" description="Prud&apos;homme&apos;s limit minus |sumY|" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Force" unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 179 -->
-    <ScalarVariable name="wheelset[4].left.Y" valueReference="178" description="Lateral force of the rail on the wheel, track frame, positive to the left" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[4].left.N" valueReference="178" description="Normal force of the rail on the wheel" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Force" unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 180 -->
-    <ScalarVariable name="wheelset[4].left.Q" valueReference="179" description="Vertical force of the rail on the wheel, track frame, positive upwards (wheel load)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[4].left.Y" valueReference="179" description="Lateral force of the rail on the wheel, track frame, positive to the left" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Force" unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 181 -->
-    <ScalarVariable name="wheelset[4].left.Fx" valueReference="180" description="Longitudinal creep force of the rail on the wheel, positive forwards" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[4].left.Q" valueReference="180" description="Vertical force of the rail on the wheel, track frame, positive upwards (wheel load)" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Force" unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 182 -->
-    <ScalarVariable name="wheelset[4].left.YQ" valueReference="181" description="Derailment quotient Y/Q, positive when the wheel pushes its rail outwards" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="Ratio" unit="1"/>
-    </ScalarVariable>
-    <!-- index 183 -->
-    <ScalarVariable name="wheelset[4].left.contact_angle" valueReference="182" description="Contact angle, positive when the normal force on the wheel points towards the track centre" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="Angle" unit="rad"/>
-    </ScalarVariable>
-    <!-- index 184 -->
-    <ScalarVariable name="wheelset[4].left.r" valueReference="183" description="Rolling radius at the contact point" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="Length" unit="m" displayUnit="mm"/>
-    </ScalarVariable>
-    <!-- index 185 -->
-    <ScalarVariable name="wheelset[4].left.flange.N" valueReference="184" description="Normal force of a second (flange) contact point (zero with the constraint contact, which keeps one point per wheel)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[4].left.Fx" valueReference="181" description="Longitudinal creep force of the rail on the wheel, positive forwards" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Force" unit="N" displayUnit="kN"/>
     </ScalarVariable>
-    <!-- index 186 -->
-    <ScalarVariable name="wheelset[4].left.points" valueReference="185" description="Number of contact points of the wheel within 0.1 mm of touching" causality="output" variability="discrete" initial="calculated">
-      <Integer/>
-    </ScalarVariable>
-    <!-- index 187 -->
-    <ScalarVariable name="wheelset[4].left.creepage.x" valueReference="186" description="Longitudinal creepage" causality="output" variability="continuous" initial="calculated">
+    <!-- index 183 -->
+    <ScalarVariable name="wheelset[4].left.YQ" valueReference="182" description="Derailment quotient Y/Q, positive when the wheel pushes its rail outwards" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Ratio" unit="1"/>
     </ScalarVariable>
+    <!-- index 184 -->
+    <ScalarVariable name="wheelset[4].left.contact_angle" valueReference="183" description="Contact angle, positive when the normal force on the wheel points towards the track centre" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Angle" unit="rad"/>
+    </ScalarVariable>
+    <!-- index 185 -->
+    <ScalarVariable name="wheelset[4].left.r" valueReference="184" description="Rolling radius at the contact point" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Length" unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- index 186 -->
+    <ScalarVariable name="wheelset[4].left.flange.N" valueReference="185" description="Normal force of a second (flange) contact point (zero with the constraint contact, which keeps one point per wheel)" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Force" unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- index 187 -->
+    <ScalarVariable name="wheelset[4].left.points" valueReference="186" description="Number of contact points of the wheel within 0.1 mm of touching" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
     <!-- index 188 -->
-    <ScalarVariable name="wheelset[4].left.creepage.y" valueReference="187" description="Lateral creepage" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[4].left.creepage.x" valueReference="187" description="Longitudinal creepage" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Ratio" unit="1"/>
     </ScalarVariable>
     <!-- index 189 -->
-    <ScalarVariable name="wheelset[4].left.creepage.spin" valueReference="188" description="Spin creepage" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="SpinCreepage" unit="1/m"/>
-    </ScalarVariable>
-    <!-- index 190 -->
-    <ScalarVariable name="wheelset[4].left.dQQ" valueReference="189" description="Wheel unloading (Q0 - Q)/Q0, Q0 the static wheel load" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[4].left.creepage.y" valueReference="188" description="Lateral creepage" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Ratio" unit="1"/>
     </ScalarVariable>
+    <!-- index 190 -->
+    <ScalarVariable name="wheelset[4].left.creepage.spin" valueReference="189" description="Spin creepage" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="SpinCreepage" unit="1/m"/>
+    </ScalarVariable>
     <!-- index 191 -->
-    <ScalarVariable name="wheelset[4].left.nadal_limit" valueReference="190" description="Nadal&apos;s limit (tan d - mu)/(1 + mu tan d) at the current contact angle d" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[4].left.dQQ" valueReference="190" description="Wheel unloading (Q0 - Q)/Q0, Q0 the static wheel load" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Ratio" unit="1"/>
     </ScalarVariable>
     <!-- index 192 -->
-    <ScalarVariable name="wheelset[4].left.YQ_2m" valueReference="191" description="Y/Q as its sliding mean over the last 2 m travelled (EN 14363)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[4].left.nadal_limit" valueReference="191" description="Nadal&apos;s limit (tan d - mu)/(1 + mu tan d) at the current contact angle d" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Ratio" unit="1"/>
     </ScalarVariable>
     <!-- index 193 -->
-    <ScalarVariable name="wheelset[4].right.N" valueReference="192" description="Normal force of the rail on the wheel" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="Force" unit="N" displayUnit="kN"/>
+    <ScalarVariable name="wheelset[4].left.YQ_2m" valueReference="192" description="Y/Q as its sliding mean over the last 2 m travelled (EN 14363)" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Ratio" unit="1"/>
     </ScalarVariable>
     <!-- index 194 -->
-    <ScalarVariable name="wheelset[4].right.Y" valueReference="193" description="Lateral force of the rail on the wheel, track frame, positive to the left" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[4].right.N" valueReference="193" description="Normal force of the rail on the wheel" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Force" unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 195 -->
-    <ScalarVariable name="wheelset[4].right.Q" valueReference="194" description="Vertical force of the rail on the wheel, track frame, positive upwards (wheel load)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[4].right.Y" valueReference="194" description="Lateral force of the rail on the wheel, track frame, positive to the left" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Force" unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 196 -->
-    <ScalarVariable name="wheelset[4].right.Fx" valueReference="195" description="Longitudinal creep force of the rail on the wheel, positive forwards" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[4].right.Q" valueReference="195" description="Vertical force of the rail on the wheel, track frame, positive upwards (wheel load)" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Force" unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 197 -->
-    <ScalarVariable name="wheelset[4].right.YQ" valueReference="196" description="Derailment quotient Y/Q, positive when the wheel pushes its rail outwards" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="Ratio" unit="1"/>
-    </ScalarVariable>
-    <!-- index 198 -->
-    <ScalarVariable name="wheelset[4].right.contact_angle" valueReference="197" description="Contact angle, positive when the normal force on the wheel points towards the track centre" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="Angle" unit="rad"/>
-    </ScalarVariable>
-    <!-- index 199 -->
-    <ScalarVariable name="wheelset[4].right.r" valueReference="198" description="Rolling radius at the contact point" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="Length" unit="m" displayUnit="mm"/>
-    </ScalarVariable>
-    <!-- index 200 -->
-    <ScalarVariable name="wheelset[4].right.flange.N" valueReference="199" description="Normal force of a second (flange) contact point (zero with the constraint contact, which keeps one point per wheel)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[4].right.Fx" valueReference="196" description="Longitudinal creep force of the rail on the wheel, positive forwards" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Force" unit="N" displayUnit="kN"/>
     </ScalarVariable>
-    <!-- index 201 -->
-    <ScalarVariable name="wheelset[4].right.points" valueReference="200" description="Number of contact points of the wheel within 0.1 mm of touching" causality="output" variability="discrete" initial="calculated">
-      <Integer/>
-    </ScalarVariable>
-    <!-- index 202 -->
-    <ScalarVariable name="wheelset[4].right.creepage.x" valueReference="201" description="Longitudinal creepage" causality="output" variability="continuous" initial="calculated">
+    <!-- index 198 -->
+    <ScalarVariable name="wheelset[4].right.YQ" valueReference="197" description="Derailment quotient Y/Q, positive when the wheel pushes its rail outwards" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Ratio" unit="1"/>
     </ScalarVariable>
+    <!-- index 199 -->
+    <ScalarVariable name="wheelset[4].right.contact_angle" valueReference="198" description="Contact angle, positive when the normal force on the wheel points towards the track centre" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Angle" unit="rad"/>
+    </ScalarVariable>
+    <!-- index 200 -->
+    <ScalarVariable name="wheelset[4].right.r" valueReference="199" description="Rolling radius at the contact point" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Length" unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- index 201 -->
+    <ScalarVariable name="wheelset[4].right.flange.N" valueReference="200" description="Normal force of a second (flange) contact point (zero with the constraint contact, which keeps one point per wheel)" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Force" unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- index 202 -->
+    <ScalarVariable name="wheelset[4].right.points" valueReference="201" description="Number of contact points of the wheel within 0.1 mm of touching" causality="output" variability="discrete" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
     <!-- index 203 -->
-    <ScalarVariable name="wheelset[4].right.creepage.y" valueReference="202" description="Lateral creepage" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[4].right.creepage.x" valueReference="202" description="Longitudinal creepage" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Ratio" unit="1"/>
     </ScalarVariable>
     <!-- index 204 -->
-    <ScalarVariable name="wheelset[4].right.creepage.spin" valueReference="203" description="Spin creepage" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="SpinCreepage" unit="1/m"/>
-    </ScalarVariable>
-    <!-- index 205 -->
-    <ScalarVariable name="wheelset[4].right.dQQ" valueReference="204" description="Wheel unloading (Q0 - Q)/Q0, Q0 the static wheel load" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[4].right.creepage.y" valueReference="203" description="Lateral creepage" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Ratio" unit="1"/>
     </ScalarVariable>
+    <!-- index 205 -->
+    <ScalarVariable name="wheelset[4].right.creepage.spin" valueReference="204" description="Spin creepage" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="SpinCreepage" unit="1/m"/>
+    </ScalarVariable>
     <!-- index 206 -->
-    <ScalarVariable name="wheelset[4].right.nadal_limit" valueReference="205" description="Nadal&apos;s limit (tan d - mu)/(1 + mu tan d) at the current contact angle d" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[4].right.dQQ" valueReference="205" description="Wheel unloading (Q0 - Q)/Q0, Q0 the static wheel load" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Ratio" unit="1"/>
     </ScalarVariable>
     <!-- index 207 -->
-    <ScalarVariable name="wheelset[4].right.YQ_2m" valueReference="206" description="Y/Q as its sliding mean over the last 2 m travelled (EN 14363)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[4].right.nadal_limit" valueReference="206" description="Nadal&apos;s limit (tan d - mu)/(1 + mu tan d) at the current contact angle d" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Ratio" unit="1"/>
     </ScalarVariable>
     <!-- index 208 -->
-    <ScalarVariable name="derailment.nadal_margin" valueReference="207" description="Smallest margin of any wheel to Nadal&apos;s limit at the flange angle, limit - Y/Q (negative: flange climb possible)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="wheelset[4].right.YQ_2m" valueReference="207" description="Y/Q as its sliding mean over the last 2 m travelled (EN 14363)" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Ratio" unit="1"/>
     </ScalarVariable>
     <!-- index 209 -->
-    <ScalarVariable name="derailment.YQ_2m" valueReference="208" description="Largest 2 m sliding mean of Y/Q of any wheel (EN 14363: at most 0.8 on curves of radius 250 m and more)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="derailment.nadal_margin" valueReference="208" description="Smallest margin of any wheel to Nadal&apos;s limit at the flange angle, limit - Y/Q (negative: flange climb possible)" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Ratio" unit="1"/>
     </ScalarVariable>
     <!-- index 210 -->
-    <ScalarVariable name="derailment.prudhomme_margin" valueReference="209" description="Smallest margin of any wheelset to Prud&apos;homme&apos;s limit" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="Force" unit="N" displayUnit="kN"/>
+    <ScalarVariable name="derailment.YQ_2m" valueReference="209" description="Largest 2 m sliding mean of Y/Q of any wheel (EN 14363: at most 0.8 on curves of radius 250 m and more)" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Ratio" unit="1"/>
     </ScalarVariable>
     <!-- index 211 -->
-    <ScalarVariable name="bogie[1].acc_y" valueReference="210" description="Lateral acceleration of the bogie frame&apos;s centre of gravity in the track frame (the instability criterion)" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="Acceleration" unit="m/s2"/>
+    <ScalarVariable name="derailment.prudhomme_margin" valueReference="210" description="Smallest margin of any wheelset to Prud&apos;homme&apos;s limit" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Force" unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 212 -->
-    <ScalarVariable name="bogie[2].acc_y" valueReference="211" description="Lateral acceleration of the bogie frame&apos;s centre of gravity in the track frame (the instability criterion)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="bogie[1].acc_y" valueReference="211" description="Lateral acceleration of the bogie frame&apos;s centre of gravity in the track frame (the instability criterion)" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Acceleration" unit="m/s2"/>
     </ScalarVariable>
     <!-- index 213 -->
-    <ScalarVariable name="joint[1].force" valueReference="212" description="Force in the vehicle file&apos;s joint (a traction rod), tension positive; formulation = augmented (zero where the vehicle has fewer joints)" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="Force" unit="N" displayUnit="kN"/>
+    <ScalarVariable name="bogie[2].acc_y" valueReference="212" description="Lateral acceleration of the bogie frame&apos;s centre of gravity in the track frame (the instability criterion)" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Acceleration" unit="m/s2"/>
     </ScalarVariable>
     <!-- index 214 -->
-    <ScalarVariable name="joint[2].force" valueReference="213" description="Force in the vehicle file&apos;s joint (a traction rod), tension positive; formulation = augmented (zero where the vehicle has fewer joints)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="joint[1].force" valueReference="213" description="Force in the vehicle file&apos;s joint (a traction rod), tension positive; formulation = augmented (zero where the vehicle has fewer joints)" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Force" unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 215 -->
-    <ScalarVariable name="joint[3].force" valueReference="214" description="Force in the vehicle file&apos;s joint (a traction rod), tension positive; formulation = augmented (zero where the vehicle has fewer joints)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="joint[2].force" valueReference="214" description="Force in the vehicle file&apos;s joint (a traction rod), tension positive; formulation = augmented (zero where the vehicle has fewer joints)" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Force" unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 216 -->
-    <ScalarVariable name="joint[4].force" valueReference="215" description="Force in the vehicle file&apos;s joint (a traction rod), tension positive; formulation = augmented (zero where the vehicle has fewer joints)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="joint[3].force" valueReference="215" description="Force in the vehicle file&apos;s joint (a traction rod), tension positive; formulation = augmented (zero where the vehicle has fewer joints)" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Force" unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 217 -->
-    <ScalarVariable name="carbody.acc_y.front" valueReference="216" description="Lateral acceleration of the carbody floor (over the front bogie, at the centre, over the rear bogie) in the track frame" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="Acceleration" unit="m/s2"/>
+    <ScalarVariable name="joint[4].force" valueReference="216" description="Force in the vehicle file&apos;s joint (a traction rod), tension positive; formulation = augmented (zero where the vehicle has fewer joints)" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Force" unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 218 -->
-    <ScalarVariable name="carbody.acc_z.front" valueReference="217" description="Vertical acceleration of the carbody floor in the track frame" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="carbody.acc_y.front" valueReference="217" description="Lateral acceleration of the carbody floor (over the front bogie, at the centre, over the rear bogie) in the track frame" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Acceleration" unit="m/s2"/>
     </ScalarVariable>
     <!-- index 219 -->
-    <ScalarVariable name="carbody.acc_y.centre" valueReference="218" description="Lateral acceleration of the carbody floor (over the front bogie, at the centre, over the rear bogie) in the track frame" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="carbody.acc_z.front" valueReference="218" description="Vertical acceleration of the carbody floor in the track frame" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Acceleration" unit="m/s2"/>
     </ScalarVariable>
     <!-- index 220 -->
-    <ScalarVariable name="carbody.acc_z.centre" valueReference="219" description="Vertical acceleration of the carbody floor in the track frame" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="carbody.acc_y.centre" valueReference="219" description="Lateral acceleration of the carbody floor (over the front bogie, at the centre, over the rear bogie) in the track frame" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Acceleration" unit="m/s2"/>
     </ScalarVariable>
     <!-- index 221 -->
-    <ScalarVariable name="carbody.acc_y.rear" valueReference="220" description="Lateral acceleration of the carbody floor (over the front bogie, at the centre, over the rear bogie) in the track frame" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="carbody.acc_z.centre" valueReference="220" description="Vertical acceleration of the carbody floor in the track frame" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Acceleration" unit="m/s2"/>
     </ScalarVariable>
     <!-- index 222 -->
-    <ScalarVariable name="carbody.acc_z.rear" valueReference="221" description="Vertical acceleration of the carbody floor in the track frame" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="carbody.acc_y.rear" valueReference="221" description="Lateral acceleration of the carbody floor (over the front bogie, at the centre, over the rear bogie) in the track frame" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Acceleration" unit="m/s2"/>
     </ScalarVariable>
     <!-- index 223 -->
-    <ScalarVariable name="carbody.y" valueReference="222" description="Lateral displacement of the carbody&apos;s centre of gravity relative to the track" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="Length" unit="m" displayUnit="mm"/>
+    <ScalarVariable name="carbody.acc_z.rear" valueReference="222" description="Vertical acceleration of the carbody floor in the track frame" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Acceleration" unit="m/s2"/>
     </ScalarVariable>
     <!-- index 224 -->
-    <ScalarVariable name="carbody.z" valueReference="223" description="Vertical displacement of the carbody&apos;s centre of gravity from its static position" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="carbody.y" valueReference="223" description="Lateral displacement of the carbody&apos;s centre of gravity relative to the track" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Length" unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- index 225 -->
-    <ScalarVariable name="carbody.roll" valueReference="224" description="Roll of the carbody relative to the track" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="Angle" unit="rad"/>
+    <ScalarVariable name="carbody.z" valueReference="224" description="Vertical displacement of the carbody&apos;s centre of gravity from its static position" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Length" unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- index 226 -->
-    <ScalarVariable name="carbody.pitch" valueReference="225" description="Pitch of the carbody relative to the track" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="carbody.roll" valueReference="225" description="Roll of the carbody relative to the track" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Angle" unit="rad"/>
     </ScalarVariable>
     <!-- index 227 -->
-    <ScalarVariable name="carbody.yaw" valueReference="226" description="Yaw of the carbody relative to the track" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="carbody.pitch" valueReference="226" description="Pitch of the carbody relative to the track" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Angle" unit="rad"/>
     </ScalarVariable>
     <!-- index 228 -->
-    <ScalarVariable name="pantograph.base_z" valueReference="227" description="Vertical displacement of the pantograph base on the roof from its static position, track frame (for the PantographCatenary FMU)" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="Length" unit="m" displayUnit="mm"/>
+    <ScalarVariable name="carbody.yaw" valueReference="227" description="Yaw of the carbody relative to the track" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Angle" unit="rad"/>
     </ScalarVariable>
     <!-- index 229 -->
-    <ScalarVariable name="pantograph.base_vz" valueReference="228" description="Vertical velocity of the pantograph base, track frame" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="Velocity" unit="m/s" displayUnit="km/h"/>
+    <ScalarVariable name="pantograph.base_z" valueReference="228" description="Vertical displacement of the pantograph base on the roof from its static position, track frame (for the PantographCatenary FMU)" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Length" unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- index 230 -->
-    <ScalarVariable name="vehicle.s" valueReference="229" description="Station of the vehicle&apos;s reference point along the track" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="Length" unit="m" displayUnit="mm"/>
-    </ScalarVariable>
-    <!-- index 231 -->
-    <ScalarVariable name="vehicle.speed" valueReference="230" description="Forward speed of the vehicle" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="pantograph.base_vz" valueReference="229" description="Vertical velocity of the pantograph base, track frame" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Velocity" unit="m/s" displayUnit="km/h"/>
     </ScalarVariable>
-    <!-- index 232 -->
-    <ScalarVariable name="vehicle.position.x" valueReference="231" description="Global position of the carbody&apos;s centre of gravity (origin at s = 0, x along the initial track direction, z up)" causality="output" variability="continuous" initial="calculated">
+    <!-- index 231 -->
+    <ScalarVariable name="vehicle.s" valueReference="230" description="Station of the vehicle&apos;s reference point along the track" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Length" unit="m" displayUnit="mm"/>
     </ScalarVariable>
+    <!-- index 232 -->
+    <ScalarVariable name="vehicle.speed" valueReference="231" description="Forward speed of the vehicle" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Velocity" unit="m/s" displayUnit="km/h"/>
+    </ScalarVariable>
     <!-- index 233 -->
-    <ScalarVariable name="vehicle.position.y" valueReference="232" description="Global position of the carbody&apos;s centre of gravity (origin at s = 0, x along the initial track direction, z up)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="vehicle.position.x" valueReference="232" description="Global position of the carbody&apos;s centre of gravity (origin at s = 0, x along the initial track direction, z up)" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Length" unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- index 234 -->
-    <ScalarVariable name="vehicle.position.z" valueReference="233" description="Global position of the carbody&apos;s centre of gravity (origin at s = 0, x along the initial track direction, z up)" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="vehicle.position.y" valueReference="233" description="Global position of the carbody&apos;s centre of gravity (origin at s = 0, x along the initial track direction, z up)" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Length" unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- index 235 -->
+    <ScalarVariable name="vehicle.position.z" valueReference="234" description="Global position of the carbody&apos;s centre of gravity (origin at s = 0, x along the initial track direction, z up)" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Length" unit="m" displayUnit="mm"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="60" dependencies="" dependenciesKind=""/>
       <Unknown index="61" dependencies="" dependenciesKind=""/>
-      <Unknown index="62" dependencies="1 2 7 8 11 12 13 14" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="63" dependencies="" dependenciesKind=""/>
-      <Unknown index="64" dependencies="1 2 7 8 11 12 13 14" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="66" dependencies="1 2 7 8 11 12 13 14" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="62" dependencies="" dependenciesKind=""/>
+      <Unknown index="63" dependencies="1 2 7 8 11 12 13 14" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="64" dependencies="" dependenciesKind=""/>
+      <Unknown index="65" dependencies="1 2 7 8 11 12 13 14" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="67" dependencies="1 2 7 8 11 12 13 14" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="68" dependencies="1 2 7 8 11 12 13 14" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="69" dependencies="1 2 7 8 11 12 13 14" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
@@ -1059,8 +1062,8 @@
       <Unknown index="78" dependencies="1 2 7 8 11 12 13 14" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="79" dependencies="1 2 7 8 11 12 13 14" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="80" dependencies="1 2 7 8 11 12 13 14" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="81" dependencies="" dependenciesKind=""/>
-      <Unknown index="82" dependencies="1 2 7 8 11 12 13 14" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="81" dependencies="1 2 7 8 11 12 13 14" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="82" dependencies="" dependenciesKind=""/>
       <Unknown index="83" dependencies="1 2 7 8 11 12 13 14" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="84" dependencies="1 2 7 8 11 12 13 14" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="85" dependencies="1 2 7 8 11 12 13 14" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
@@ -1074,13 +1077,13 @@
       <Unknown index="93" dependencies="1 2 7 8 11 12 13 14" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="94" dependencies="1 2 7 8 11 12 13 14" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="95" dependencies="1 2 7 8 11 12 13 14" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="96" dependencies="" dependenciesKind=""/>
+      <Unknown index="96" dependencies="1 2 7 8 11 12 13 14" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="97" dependencies="" dependenciesKind=""/>
       <Unknown index="98" dependencies="" dependenciesKind=""/>
-      <Unknown index="99" dependencies="1 3 7 8 15 16 17 18" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="100" dependencies="" dependenciesKind=""/>
-      <Unknown index="101" dependencies="1 3 7 8 15 16 17 18" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="103" dependencies="1 3 7 8 15 16 17 18" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="99" dependencies="" dependenciesKind=""/>
+      <Unknown index="100" dependencies="1 3 7 8 15 16 17 18" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="101" dependencies="" dependenciesKind=""/>
+      <Unknown index="102" dependencies="1 3 7 8 15 16 17 18" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="104" dependencies="1 3 7 8 15 16 17 18" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="105" dependencies="1 3 7 8 15 16 17 18" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="106" dependencies="1 3 7 8 15 16 17 18" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
@@ -1095,8 +1098,8 @@
       <Unknown index="115" dependencies="1 3 7 8 15 16 17 18" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="116" dependencies="1 3 7 8 15 16 17 18" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="117" dependencies="1 3 7 8 15 16 17 18" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="118" dependencies="" dependenciesKind=""/>
-      <Unknown index="119" dependencies="1 3 7 8 15 16 17 18" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="118" dependencies="1 3 7 8 15 16 17 18" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="119" dependencies="" dependenciesKind=""/>
       <Unknown index="120" dependencies="1 3 7 8 15 16 17 18" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="121" dependencies="1 3 7 8 15 16 17 18" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="122" dependencies="1 3 7 8 15 16 17 18" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
@@ -1110,13 +1113,13 @@
       <Unknown index="130" dependencies="1 3 7 8 15 16 17 18" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="131" dependencies="1 3 7 8 15 16 17 18" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="132" dependencies="1 3 7 8 15 16 17 18" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="133" dependencies="" dependenciesKind=""/>
+      <Unknown index="133" dependencies="1 3 7 8 15 16 17 18" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="134" dependencies="" dependenciesKind=""/>
       <Unknown index="135" dependencies="" dependenciesKind=""/>
-      <Unknown index="136" dependencies="1 4 7 8 19 20 21 22" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="137" dependencies="" dependenciesKind=""/>
-      <Unknown index="138" dependencies="1 4 7 8 19 20 21 22" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="140" dependencies="1 4 7 8 19 20 21 22" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="136" dependencies="" dependenciesKind=""/>
+      <Unknown index="137" dependencies="1 4 7 8 19 20 21 22" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="138" dependencies="" dependenciesKind=""/>
+      <Unknown index="139" dependencies="1 4 7 8 19 20 21 22" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="141" dependencies="1 4 7 8 19 20 21 22" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="142" dependencies="1 4 7 8 19 20 21 22" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="143" dependencies="1 4 7 8 19 20 21 22" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
@@ -1131,8 +1134,8 @@
       <Unknown index="152" dependencies="1 4 7 8 19 20 21 22" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="153" dependencies="1 4 7 8 19 20 21 22" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="154" dependencies="1 4 7 8 19 20 21 22" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="155" dependencies="" dependenciesKind=""/>
-      <Unknown index="156" dependencies="1 4 7 8 19 20 21 22" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="155" dependencies="1 4 7 8 19 20 21 22" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="156" dependencies="" dependenciesKind=""/>
       <Unknown index="157" dependencies="1 4 7 8 19 20 21 22" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="158" dependencies="1 4 7 8 19 20 21 22" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="159" dependencies="1 4 7 8 19 20 21 22" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
@@ -1146,13 +1149,13 @@
       <Unknown index="167" dependencies="1 4 7 8 19 20 21 22" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="168" dependencies="1 4 7 8 19 20 21 22" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="169" dependencies="1 4 7 8 19 20 21 22" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="170" dependencies="" dependenciesKind=""/>
+      <Unknown index="170" dependencies="1 4 7 8 19 20 21 22" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="171" dependencies="" dependenciesKind=""/>
       <Unknown index="172" dependencies="" dependenciesKind=""/>
-      <Unknown index="173" dependencies="1 5 7 8 23 24 25 26" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="174" dependencies="" dependenciesKind=""/>
-      <Unknown index="175" dependencies="1 5 7 8 23 24 25 26" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="177" dependencies="1 5 7 8 23 24 25 26" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="173" dependencies="" dependenciesKind=""/>
+      <Unknown index="174" dependencies="1 5 7 8 23 24 25 26" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="175" dependencies="" dependenciesKind=""/>
+      <Unknown index="176" dependencies="1 5 7 8 23 24 25 26" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="178" dependencies="1 5 7 8 23 24 25 26" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="179" dependencies="1 5 7 8 23 24 25 26" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="180" dependencies="1 5 7 8 23 24 25 26" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
@@ -1167,8 +1170,8 @@
       <Unknown index="189" dependencies="1 5 7 8 23 24 25 26" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="190" dependencies="1 5 7 8 23 24 25 26" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="191" dependencies="1 5 7 8 23 24 25 26" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="192" dependencies="" dependenciesKind=""/>
-      <Unknown index="193" dependencies="1 5 7 8 23 24 25 26" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="192" dependencies="1 5 7 8 23 24 25 26" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="193" dependencies="" dependenciesKind=""/>
       <Unknown index="194" dependencies="1 5 7 8 23 24 25 26" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="195" dependencies="1 5 7 8 23 24 25 26" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="196" dependencies="1 5 7 8 23 24 25 26" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
@@ -1182,11 +1185,11 @@
       <Unknown index="204" dependencies="1 5 7 8 23 24 25 26" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="205" dependencies="1 5 7 8 23 24 25 26" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="206" dependencies="1 5 7 8 23 24 25 26" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="207" dependencies="" dependenciesKind=""/>
-      <Unknown index="208" dependencies="1 2 3 4 5 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="209" dependencies="" dependenciesKind=""/>
-      <Unknown index="210" dependencies="1 2 3 4 5 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="211" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="207" dependencies="1 5 7 8 23 24 25 26" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="208" dependencies="" dependenciesKind=""/>
+      <Unknown index="209" dependencies="1 2 3 4 5 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
+      <Unknown index="210" dependencies="" dependenciesKind=""/>
+      <Unknown index="211" dependencies="1 2 3 4 5 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="212" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="213" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="214" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
@@ -1198,21 +1201,21 @@
       <Unknown index="220" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="221" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="222" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
-      <Unknown index="223" dependencies="" dependenciesKind=""/>
+      <Unknown index="223" dependencies="1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26" dependenciesKind="dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent dependent"/>
       <Unknown index="224" dependencies="" dependenciesKind=""/>
       <Unknown index="225" dependencies="" dependenciesKind=""/>
       <Unknown index="226" dependencies="" dependenciesKind=""/>
       <Unknown index="227" dependencies="" dependenciesKind=""/>
       <Unknown index="228" dependencies="" dependenciesKind=""/>
-      <Unknown index="229" dependencies="1" dependenciesKind="dependent"/>
-      <Unknown index="230" dependencies="" dependenciesKind=""/>
-      <Unknown index="231" dependencies="1" dependenciesKind="dependent"/>
-      <Unknown index="232" dependencies="" dependenciesKind=""/>
+      <Unknown index="229" dependencies="" dependenciesKind=""/>
+      <Unknown index="230" dependencies="1" dependenciesKind="dependent"/>
+      <Unknown index="231" dependencies="" dependenciesKind=""/>
+      <Unknown index="232" dependencies="1" dependenciesKind="dependent"/>
       <Unknown index="233" dependencies="" dependenciesKind=""/>
       <Unknown index="234" dependencies="" dependenciesKind=""/>
+      <Unknown index="235" dependencies="" dependenciesKind=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="52"/>
       <Unknown index="53"/>
       <Unknown index="54"/>
       <Unknown index="55"/>
@@ -1395,6 +1398,7 @@
       <Unknown index="232"/>
       <Unknown index="233"/>
       <Unknown index="234"/>
+      <Unknown index="235"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -16,7 +16,7 @@ use crate::multibody::setup::{self, Options};
 use crate::multibody::statics;
 use crate::multibody::augmented::{Augmented, PER_BODY};
 use crate::multibody::{Evaluation, Inputs, Vehicle};
-use crate::solver::{Settings, TrBdf2};
+use crate::solver::{Implicit, Method, Settings};
 use crate::track::irregularity::Source;
 use crate::track::{Layout, Preprocessor, Track, TrackLocal};
 use nalgebra::{DVector, Dyn, Vector3};
@@ -116,6 +116,7 @@ struct Refs {
     limit_y: u32,
     lift_time: u32,
     max_step: u32,
+    method: u32,
     wheelsets: [WheelsetRefs; WHEELSETS],
     nadal_margin: u32,
     prudhomme_margin: u32,
@@ -196,6 +197,7 @@ fn declare() -> (Vec<Variable>, Refs) {
     r.limit_y = d.add(|vr| par("limit.y", 0.015, Q::Length, "Half range of the contact table in lateral displacement; beyond it the flange climbs and the step ends with fmi2Discard")(vr).min(0.002).max(0.05));
     r.lift_time = d.add(|vr| par("limit.lift_time", 0.05, Q::Time, "A wheel whose normal force stays non-positive (lifting) for longer than this ends the step with fmi2Discard (derailment)")(vr).min(1e-4).max(10.0));
     r.max_step = d.add(|vr| par("solver.max_step", 0.01, Q::Time, "Largest internal integration step")(vr).min(1e-6).max(1.0));
+    r.method = d.add(text("solver.method", "BDF2", "Implicit integrator: BDF2 (variable-step, one implicit stage per step: one evaluation of the equations per step once Newton's rate is known) or TR-BDF2 (two stages per step, L-stable)"));
     let calc = |name: &'static str, q: Q, doc: &'static str| move |vr: u32| Variable::real(vr, name, 0.0).calculated_parameter().quantity(q).describe(doc);
     r.flange_angle = d.add(calc("derailment.flange_angle", Q::Angle, "Flange angle of the wheel profile on its rail (largest contact angle of the contact table), for Nadal's limit"));
     for (k, (name, q, doc)) in [
@@ -342,6 +344,7 @@ struct Derived {
     limit_y: f64,
     lift_time: f64,
     max_step: f64,
+    method: Method,
     /// The wheelset leading in the direction of travel.
     leading: usize,
     /// The parameter values it was derived from.
@@ -439,7 +442,7 @@ pub struct RailVehicle {
     refs: Refs,
     derived: Option<Derived>,
     x: DVector<f64>,
-    solver: Option<TrBdf2<Dyn>>,
+    solver: Option<Implicit<Dyn>>,
     last_inputs: Inputs,
     jacobian_speed: f64,
     delay: DelayLine,
@@ -558,7 +561,7 @@ impl RailVehicle {
             "augmented" => Some(Augmented::default()),
             other => return Err(format!("formulation: '{other}' is neither 'embedding' nor 'augmented'")),
         };
-        Ok(Derived { vehicle, free, augmented, static_loads, flange_angle, ellipse, kalker, limit_y: values.real(r.limit_y), lift_time: values.real(r.lift_time), max_step: values.real(r.max_step), leading, from: Self::parameter_values(values) })
+        Ok(Derived { vehicle, free, augmented, static_loads, flange_angle, ellipse, kalker, limit_y: values.real(r.limit_y), lift_time: values.real(r.lift_time), max_step: values.real(r.max_step), method: Method::parse(values.string(r.method))?, leading, from: Self::parameter_values(values) })
     }
 
     /// The inputs of the equations: the torques, the pantograph force, and the rails'
@@ -659,7 +662,7 @@ impl Model for RailVehicle {
         let inputs = self.inputs(values, &d, &x);
         let e = d.evaluate(&x, &inputs).map_err(|e| format!("the initial state is not valid: {e}"))?;
         v.check(&e).map_err(|e| format!("the initial state is not valid: {e}"))?;
-        self.solver = Some(TrBdf2::new(d.scale(), 1e-4));
+        self.solver = Some(Implicit::new(d.method, d.scale(), 1e-4));
         self.yq_means = vec![SlidingMean::new(YQ_WINDOW, YQ_SPACING); 2 * v.wheelsets.len()];
         self.lift_start = vec![None; 2 * v.wheelsets.len()];
         record_yq(&mut self.yq_means, v, &e);
@@ -684,7 +687,7 @@ impl Model for RailVehicle {
         let inputs = self.inputs(values, d, &self.x);
         let solver = self.solver.as_mut().expect("initialized with the model");
         if inputs != self.last_inputs {
-            solver.forget_derivative();
+            solver.inputs_changed();
             self.last_inputs = inputs.clone();
         }
         // Creep damping scales with 1/V: a Jacobian taken at another speed is renewed.
@@ -762,7 +765,7 @@ impl Model for RailVehicle {
             }
             if body != usize::MAX {
                 v.cross_kink(&mut x, body, &jump, speed);
-                solver.forget_derivative();
+                solver.state_moved();
             }
         }
         self.lift_start = lifts.into_inner();
@@ -836,7 +839,10 @@ impl Model for RailVehicle {
         if !x.iter().all(|c| c.is_finite()) {
             return Err("the FMU state holds a state vector that is not finite".into());
         }
-        let solver = TrBdf2::read(d.scale(), r)?;
+        let solver = Implicit::read(d.scale(), r)?;
+        if solver.method() != d.method {
+            return Err("the FMU state's integrator is not the one its solver.method names".into());
+        }
         let speed = r.f64()?;
         let mut torques = vec![0.0; m];
         r.f64s_into(&mut torques)?;

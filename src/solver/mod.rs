@@ -1,15 +1,19 @@
-//! Time integration of the models' equations of motion: TR-BDF2 for first-order
-//! systems (the wheelset and the vehicle) and generalised-α for second-order
+//! Time integration of the models' equations of motion: TR-BDF2 or BDF2 for
+//! first-order systems (the wheelset and the vehicle) and generalised-α for second-order
 //! structural systems (the catenary and the pantograph), each keeping its own memory
 //! behind private fields and serialising it for the FMU state; and the cache of what
 //! a fixed-step integrator derives from its step size.
 
+mod bdf2;
 mod generalized_alpha;
+mod implicit;
 mod lu;
 mod newton;
 mod step_cache;
 mod tr_bdf2;
 
+pub use bdf2::Bdf2;
+pub use implicit::{Implicit, Method};
 pub use lu::Lu;
 pub use generalized_alpha::{GeneralizedAlpha, Motion, Update};
 pub use step_cache::StepCache;

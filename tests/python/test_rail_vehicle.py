@@ -415,17 +415,21 @@ def test_augmented_reproduces_the_embedding(make, track):
     embedding's response: with ERRI-low irregularities (3 to 120 m) and a lateral disturbance,
     every wheelset's and the carbody's lateral displacement within 1 % of its range
     over 10 s, on tangent track and into the shipped 1200 m curve (spirals, cant
-    ramps: the embedding carries its relative velocities across the ramps' ends)."""
+    ramps: the embedding carries its relative velocities across the ramps' ends).
+    The embedding integrated by TR-BDF2 instead of the default BDF2 gives the same
+    response too (two integrators of different error constants and stages)."""
     names = [*(f"wheelset[{i}].y" for i in range(1, 5)), "carbody.y", "carbody.roll"]
     start = {"init.y": 2e-3, "track.irregularities": "ERRI-low:seed=5:lmin=3", **track}
     runs = {}
-    for formulation in ("embedding", "augmented"):
-        runs[formulation] = make(formulation).init({"formulation": formulation, **start}).run(10.0, 0.01, names)
-    a, b = runs["embedding"], runs["augmented"]
-    for i, name in enumerate(names):
-        span = a[:, i].max() - a[:, i].min()
-        assert span > 1e-3 or name == "carbody.roll", f"{name} barely moves ({span})"
-        assert np.abs(a[:, i] - b[:, i]).max() < 0.01 * span, f"{name}: {np.abs(a[:, i] - b[:, i]).max():.3g} of {span:.3g}"
+    for formulation, method in (("embedding", "BDF2"), ("augmented", "BDF2"), ("embedding", "TR-BDF2")):
+        runs[formulation, method] = make(formulation + method).init({"formulation": formulation, "solver.method": method, **start}).run(10.0, 0.01, names)
+    a = runs["embedding", "BDF2"]
+    for other in (("augmented", "BDF2"), ("embedding", "TR-BDF2")):
+        b = runs[other]
+        for i, name in enumerate(names):
+            span = a[:, i].max() - a[:, i].min()
+            assert span > 1e-3 or name == "carbody.roll", f"{name} barely moves ({span})"
+            assert np.abs(a[:, i] - b[:, i]).max() < 0.01 * span, f"{other} {name}: {np.abs(a[:, i] - b[:, i]).max():.3g} of {span:.3g}"
 
 
 def test_flange_climb_in_a_tight_curve_follows_nadal(make, tmp_path):
