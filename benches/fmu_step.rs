@@ -20,6 +20,7 @@
 //! * `RAILFMU_BENCH_SECONDS`   simulated seconds per run (default 60)
 //! * `RAILFMU_BENCH_REPEATS`   runs per scenario (default 3)
 //! * `RAILFMU_BENCH_INSTANCES` instances for the memory measurement (default 100)
+//! * `RAILFMU_BENCH_METHOD`    `solver.method` of every scenario (BDF2, TR-BDF2)
 //!
 //! Everything runs on the main thread (single-threaded); the process is not pinned
 //! to a core. The result table is followed by a `PASS` or `FAIL` line; missing the
@@ -939,7 +940,7 @@ fn bench() -> Result<(), String> {
     let mem = measure_memory(&api, &md, n_inst)?;
 
     // ---- timing ----
-    let scenarios = [
+    let mut scenarios = [
         Scenario {
             label: "S1002/UIC60 CCF, Polach, init.y = 3 mm",
             strings: vec![("wheel.profile", "S1002"), ("rail.profile", "UIC60"), ("creep.law", "polach")],
@@ -971,6 +972,12 @@ fn bench() -> Result<(), String> {
             io: false,
         },
     ];
+    if let Ok(method) = std::env::var("RAILFMU_BENCH_METHOD") {
+        let method: &'static str = Box::leak(method.into_boxed_str());
+        for sc in scenarios.iter_mut() {
+            sc.strings.push(("solver.method", method));
+        }
+    }
     struct Row {
         label: &'static str,
         result: Result<(Vec<Run>, f64, f64), String>,

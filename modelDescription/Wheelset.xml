@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Wheelset" guid="{875ffec9-11e0-be44-3017-c0b8b3eb723d}" description="Single railway wheelset on track with a primary suspension to a frame running at the prescribed speed: hunting, stability and curving (conical wheels, knife-edge rails, Kalker creep)" author="railfmu" version="0.1.0" generationTool="railfmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Wheelset" guid="{dea24185-1bd1-0b9b-6798-eb5b8265d437}" description="Single railway wheelset on track with a primary suspension to a frame running at the prescribed speed: hunting, stability and curving (conical wheels, knife-edge rails, Kalker creep)" author="railfmu" version="0.1.0" generationTool="railfmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Wheelset" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -485,6 +485,10 @@
     <!-- index 91 -->
     <ScalarVariable name="limit.lift_time" valueReference="90" description="ECF: a wheel without contact for longer than this ends the step with fmi2Discard (derailment)" causality="parameter" variability="fixed" initial="exact">
       <Real declaredType="Time" unit="s" min="0.0001" max="10" start="0.05"/>
+    </ScalarVariable>
+    <!-- index 92 -->
+    <ScalarVariable name="solver.method" valueReference="91" description="Implicit integrator: TR-BDF2 (two stages per step, L-stable; the faster here, where an evaluation costs little against a step&apos;s bookkeeping) or BDF2 (variable-step, one implicit stage per step)" causality="parameter" variability="fixed" initial="exact">
+      <String start="TR-BDF2"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>

@@ -19,7 +19,7 @@ const UNIFORM_TRACK_LENGTH: f64 = 10_000.0;
 use std::path::Path;
 use std::sync::Arc;
 use std::cell::Cell;
-use crate::solver::{Settings, StepFailure, TrBdf2};
+use crate::solver::{Implicit, Method, Settings, StepFailure};
 use railfmu_fmi::{
     Context, DefaultExperiment, Model, ModelInfo, Quantity as Q, StateReader, StateWriter, StepOutcome, Values,
     Variable,
@@ -124,6 +124,7 @@ pub enum V {
     RightPoints,
     RightFlangeN,
     LiftTime,
+    SolverMethod,
 }
 
 impl From<V> for u32 {
@@ -269,6 +270,7 @@ fn variables() -> Vec<Variable> {
     vars.extend(contact_variables("left", &LEFT_CONTACT));
     vars.extend(contact_variables("right", &RIGHT_CONTACT));
     vars.push(p(LiftTime, "limit.lift_time", 0.05, Q::Time, "ECF: a wheel without contact for longer than this ends the step with fmi2Discard (derailment)").min(1e-4).max(10.0));
+    vars.push(text(SolverMethod, "solver.method", "TR-BDF2", "Implicit integrator: TR-BDF2 (two stages per step, L-stable; the faster here, where an evaluation costs little against a step's bookkeeping) or BDF2 (variable-step, one implicit stage per step)"));
     // Outputs that at t = 0 are set from exactly these parameters.
     for v in vars.iter_mut() {
         match v.value_reference {
@@ -541,22 +543,29 @@ fn wheel_forces_from_array(v: &[f64; WHEEL_FORCE_VALUES]) -> WheelForces {
 /// ten (with vertical displacement and roll) for the elastic one.
 #[derive(Clone)]
 enum Integrator {
-    Rigid(TrBdf2<nalgebra::Const<{ ws::N_RIGID }>>),
-    Elastic(TrBdf2<nalgebra::Const<N_STATES>>),
+    Rigid(Implicit<nalgebra::Const<{ ws::N_RIGID }>>),
+    Elastic(Implicit<nalgebra::Const<N_STATES>>),
 }
 
 impl Integrator {
-    fn for_contact(contact: &ContactModel, h: f64) -> Self {
+    fn for_contact(contact: &ContactModel, method: Method, h: f64) -> Self {
         match contact {
-            ContactModel::Elastic(_) => Integrator::Elastic(TrBdf2::new(Wheelset::state_scale(), h)),
-            _ => Integrator::Rigid(TrBdf2::new(Wheelset::rigid_scale(), h)),
+            ContactModel::Elastic(_) => Integrator::Elastic(Implicit::new(method, Wheelset::state_scale(), h)),
+            _ => Integrator::Rigid(Implicit::new(method, Wheelset::rigid_scale(), h)),
         }
     }
 
-    fn forget_derivative(&mut self) {
+    fn method(&self) -> Method {
         match self {
-            Integrator::Rigid(s) => s.forget_derivative(),
-            Integrator::Elastic(s) => s.forget_derivative(),
+            Integrator::Rigid(s) => s.method(),
+            Integrator::Elastic(s) => s.method(),
+        }
+    }
+
+    fn inputs_changed(&mut self) {
+        match self {
+            Integrator::Rigid(s) => s.inputs_changed(),
+            Integrator::Elastic(s) => s.inputs_changed(),
         }
     }
 
@@ -603,9 +612,9 @@ impl Integrator {
 
     fn read(r: &mut StateReader) -> Result<Self, String> {
         Ok(if r.bool()? {
-            Integrator::Elastic(TrBdf2::read(Wheelset::state_scale(), r)?)
+            Integrator::Elastic(Implicit::read(Wheelset::state_scale(), r)?)
         } else {
-            Integrator::Rigid(TrBdf2::read(Wheelset::rigid_scale(), r)?)
+            Integrator::Rigid(Implicit::read(Wheelset::rigid_scale(), r)?)
         })
     }
 }
@@ -657,7 +666,7 @@ impl Model for Wheelset {
         Wheelset {
             params: None,
             x: State::zeros(),
-            solver: Integrator::Rigid(TrBdf2::new(Self::rigid_scale(), 1e-4)),
+            solver: Integrator::Rigid(Implicit::new(Method::TrBdf2, Self::rigid_scale(), 1e-4)),
             last_inputs: Inputs::default(),
             jacobian_speed: 0.0,
             forces: None,
@@ -704,7 +713,8 @@ impl Model for Wheelset {
         let inputs = Self::inputs(values);
         let forces = Self::check(&ws::Wheelset::new(&params, inputs), &x, self.y_limit).map_err(|e| format!("the initial state is not valid: {e}"))?;
         self.x = x;
-        self.solver = Integrator::for_contact(&params.contact, 1e-4);
+        let method = Method::parse(values.string(V::SolverMethod))?;
+        self.solver = Integrator::for_contact(&params.contact, method, 1e-4);
         self.last_inputs = inputs;
         self.jacobian_speed = inputs.speed;
         self.forces = Some((inputs, forces));
@@ -723,7 +733,7 @@ impl Model for Wheelset {
         let mut time = t;
         let y_limit = self.y_limit;
         if inputs != self.last_inputs {
-            self.solver.forget_derivative();
+            self.solver.inputs_changed();
             self.last_inputs = inputs;
         }
         // Creep damping scales with 1/V: refresh a Jacobian taken at another speed, so
@@ -824,6 +834,9 @@ impl Model for Wheelset {
         r.f64s_into(&mut x)?;
         self.x = State::from(x);
         self.solver = Integrator::read(r)?;
+        if initialized && Method::parse(values.string(V::SolverMethod)).ok() != Some(self.solver.method()) {
+            return Err("the FMU state's integrator is not the one its solver.method names".into());
+        }
         let mut i = [0.0; 4];
         r.f64s_into(&mut i)?;
         self.last_inputs = Inputs { speed: i[0], torque: i[1], alignment: i[2] };

@@ -16,8 +16,12 @@
 //! estimated against the trapezoidal rule, h² x″/2).
 //!
 //! The slope at the current point, used by the estimate and the predictor, is the
-//! last corrector's (xₙ − ψ)/β: it stays across calls when the inputs change, so
-//! that a step of a coupled simulation costs one evaluation, not two.
+//! last corrector's (xₙ − ψ)/β. When the caller's inputs change (held constant over
+//! each communication step), the slope is evaluated anew at xₙ and the previous
+//! point moved by −hₙ₋₁ Δf: the history then lies on the trajectory of the new
+//! inputs, with the curvature of the old one, so that the inputs act exactly as held
+//! from the communication point on (ẋ = u integrates to Σ u h) at the cost of one
+//! evaluation; with unchanged inputs a step costs one evaluation in all.
 
 use super::newton::{Newton, Statistics};
 use super::tr_bdf2::{Settings, StepFailure};
@@ -44,6 +48,9 @@ where
     previous: Option<(OVector<f64, Dm>, f64)>,
     /// The slope at the current point (see the module's comment).
     slope: Option<OVector<f64, Dm>>,
+    /// The inputs changed since the slope was taken (set and used within one call
+    /// of the caller's step, so never part of the state).
+    inputs_changed: bool,
 }
 
 impl<Dm: Dim> Bdf2<Dm>
@@ -51,7 +58,7 @@ where
     DefaultAllocator: Allocator<Dm> + Allocator<Dm, Dm>,
 {
     pub fn new(scale: OVector<f64, Dm>, h0: f64) -> Self {
-        Bdf2 { h: h0, newton: Newton::new(scale), previous: None, slope: None }
+        Bdf2 { h: h0, newton: Newton::new(scale), previous: None, slope: None, inputs_changed: false }
     }
 
     /// The work done since the integrator was made or restored.
@@ -62,6 +69,12 @@ where
     /// Forgets the Jacobian (the parameters changed).
     pub fn forget_jacobian(&mut self) {
         self.newton.jac_valid = false;
+    }
+
+    /// The inputs changed: the next step renews the slope and moves the history onto
+    /// the new inputs' trajectory.
+    pub fn inputs_changed(&mut self) {
+        self.inputs_changed = true;
     }
 
     /// Forgets the history: the caller moved the state (the next step is implicit
@@ -107,7 +120,7 @@ where
             None
         };
         let slope = if r.bool()? { Some(vector(r)?) } else { None };
-        Ok(Bdf2 { h, newton, previous, slope })
+        Ok(Bdf2 { h, newton, previous, slope, inputs_changed: false })
     }
 
     /// Advances `x` from `t` by exactly `span` (several internal steps as needed).
@@ -125,12 +138,17 @@ where
         let t_end = *t + span;
         let rtol = settings.rtol;
         let mut f0 = match self.slope.take() {
-            Some(k) => k,
-            None => {
+            Some(k) if !self.inputs_changed => k,
+            old => {
                 self.newton.stats.evaluations += 1;
-                sys.rhs(x)
+                let f = sys.rhs(x);
+                if let (Some(old), Some((xp, hp))) = (old, self.previous.as_mut()) {
+                    *xp -= (&f - old) * *hp;
+                }
+                f
             }
         };
+        self.inputs_changed = false;
         if !f0.iter().all(|v| v.is_finite()) {
             return Err(StepFailure::NotFinite { t: *t });
         }
@@ -307,6 +325,34 @@ mod tests {
         solver.advance(&Oscillator, &mut x, &mut t, 1e-13, &settings, |_| Ok(())).expect("advances the sliver");
         solver.advance(&Oscillator, &mut x, &mut t, 0.9, &settings, |_| Ok(())).expect("advances after the sliver");
         assert!((x - Vector2::new(1f64.cos(), -1f64.sin())).norm() < 1e-3, "{x}");
+    }
+
+    /// ẋ = u with the input u changed at every communication point.
+    struct Held {
+        u: f64,
+    }
+    impl OdeSystem<Const<2>> for Held {
+        fn rhs(&self, x: &Vector2<f64>) -> Vector2<f64> {
+            Vector2::new(self.u, -x[1])
+        }
+    }
+
+    #[test]
+    fn inputs_act_as_held_from_the_communication_point() {
+        // The distance is the sum of u·h over the steps (zero-order hold), as with a
+        // one-step method: the history follows the new input.
+        let mut solver = Bdf2::new(Vector2::new(1.0, 1.0), 1e-3);
+        let settings = Settings { rtol: 1e-6, max_step: 0.01, min_step: 1e-12 };
+        let (mut x, mut t, mut sum) = (Vector2::new(0.0, 1.0), 0.0, 0.0);
+        for k in 0..500 {
+            let sys = Held { u: 10.0 + 0.03 * k as f64 };
+            if k > 0 {
+                solver.inputs_changed();
+            }
+            solver.advance(&sys, &mut x, &mut t, 1e-3, &settings, |_| Ok(())).expect("advances");
+            sum += sys.u * 1e-3;
+        }
+        assert!((x[0] - sum).abs() < 1e-12 * sum, "{} against {sum}", x[0]);
     }
 
     #[test]

@@ -65,10 +65,12 @@ where
         }
     }
 
-    /// The inputs changed: TR-BDF2 forgets f(x); BDF2 keeps its last corrector's slope.
+    /// The inputs changed: TR-BDF2 forgets f(x); BDF2 renews its slope and moves its
+    /// history onto the new inputs' trajectory.
     pub fn inputs_changed(&mut self) {
-        if let Implicit::TrBdf2(s) = self {
-            s.forget_derivative();
+        match self {
+            Implicit::TrBdf2(s) => s.forget_derivative(),
+            Implicit::Bdf2(s) => s.inputs_changed(),
         }
     }
 

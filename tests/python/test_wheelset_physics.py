@@ -294,15 +294,17 @@ def test_result_converges_as_the_tolerance_tightens(wheelset_fmu):
     assert errs[1] < errs[0] / 5 and errs[2] < errs[1] / 5, errs
 
 
-def test_speed_input_changed_every_step(wheelset_fmu):
+@pytest.mark.parametrize("method", ["TR-BDF2", "BDF2"])
+def test_speed_input_changed_every_step(wheelset_fmu, method):
     """As in a coupling with a traction model: the speed ramps from 10 to 40 m/s over
     2 s, set at every 1 ms communication point. The distance is the sum of V·h over
-    the steps (the input is held over each step), and the free-rolling wheels follow
-    with Ω = V/r0."""
+    the steps (the input is held over each step: the two-step BDF2 moves its history
+    onto the new input's trajectory), and the free-rolling wheels follow with
+    Ω = V/r0."""
     t = np.linspace(0.0, 3.0, 3001)
     speed = np.clip(10.0 + 15.0 * t, 10.0, 40.0)
     signal = np.array(list(zip(t, speed)), dtype=[("time", float), ("speed", float)])
-    r = fmpy.simulate_fmu(str(wheelset_fmu), stop_time=3.0, output_interval=1e-3, start_values={"speed": 10.0},
+    r = fmpy.simulate_fmu(str(wheelset_fmu), stop_time=3.0, output_interval=1e-3, start_values={"speed": 10.0, "solver.method": method},
                           input=signal, output=["distance", "wheelset[1].omega"])
     assert r["time"][-1] == pytest.approx(3.0)
     assert r["distance"][-1] == pytest.approx(np.sum(speed[:-1]) * 1e-3, rel=1e-9)

@@ -365,11 +365,11 @@ impl WheelRail {
             let change = (next[0] - n[0]).abs().max((next[1] - n[1]).abs());
             n = next;
             last = Some((f, e));
-            if change <= 1e-9 * scale {
+            if change <= 1e-7 * scale {
                 break;
             }
             history = [history[1], history[2], n];
-            if pass == 2 {
+            if pass == 1 {
                 let aitken = |x0: f64, x1: f64, x2: f64| {
                     let d = (x2 - x1) - (x1 - x0);
                     if d.abs() > 1e-12 * scale {
