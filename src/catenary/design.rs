@@ -259,6 +259,16 @@ impl CatenaryDesign {
         None
     }
 
+    /// Stagger of the contact wire at `x` along the line, from the track centre line,
+    /// positive to the left [m]: the wire runs straight from one registration to the
+    /// next, so the stagger is linear in `x` between the supports' values. `None` off
+    /// the line.
+    pub fn stagger_at(&self, x: f64) -> Option<f64> {
+        let (i, s) = self.span_at(x)?;
+        let (a, b) = (self.supports[i].stagger, self.supports[i + 1].stagger);
+        Some(a + (b - a) * s / self.spans[i].length)
+    }
+
     /// Design pre-sag of the contact wire at `x` along the line (positive downwards) [m].
     pub fn presag_at(&self, x: f64) -> f64 {
         let Some((i, local)) = self.span_at(x) else { return 0.0 };

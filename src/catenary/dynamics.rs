@@ -202,8 +202,9 @@ pub struct Catenary {
     t: f64,
     /// Coordinates, velocities and the integrator's memory.
     motion: Motion,
-    /// Contact at the end of the last step: position and force.
-    last_contact: Option<(f64, f64)>,
+    /// The force of each load at the end of the last step (the next step's first
+    /// guess of the pan-heads' contact forces).
+    last_forces: Vec<f64>,
     // Scratch.
     q1: Vec<f64>,
     work: [Vec<f64>; 4],
@@ -211,7 +212,11 @@ pub struct Catenary {
     slack: Vec<usize>,
 }
 
+/// Columns `A₀⁻¹e_j` kept per pan-head: those of the elements it ran over last.
 const COLUMN_CACHE: usize = 12;
+
+/// The most contact loads of one step (pan-heads of a train).
+pub const MAX_CONTACTS: usize = 8;
 
 /// Step sizes whose step matrix is kept: a master alternating two or three
 /// communication steps (and the substeps they give) finds them all.
@@ -291,7 +296,7 @@ impl Catenary {
             dropper_u,
             t: 0.0,
             motion: Motion::at_rest(GeneralizedAlpha::new(options.rho_inf), &qs),
-            last_contact: None,
+            last_forces: Vec::new(),
             q1: vec![0.0; n],
             work: [vec![0.0; n], vec![0.0; n], vec![0.0; n], vec![0.0; n]],
             r: vec![0.0; n],
@@ -453,29 +458,35 @@ impl Catenary {
     /// (the wire's part of the contact's series compliance).
     pub fn step_compliance(&mut self, x: f64) -> Result<f64, CatenaryError> {
         let n = self.contact_vector(x)?;
-        let cols = self.contact_columns(&n);
-        Ok(self.dot_columns(&n, &cols))
+        let cols = self.contact_columns(&[n]);
+        Ok(self.dot_columns(&n, &cols[0]))
     }
 
-    /// The cached columns `A₀⁻¹e_j` for the free coordinates of `n`, as (index into
-    /// `columns`, weight); anchored coordinates take no load and do not move.
-    fn contact_columns(&mut self, n: &Sparse4) -> Vec<(usize, f64)> {
-        let needed: Vec<(usize, f64)> = n.iter().copied().filter(|&(j, w)| !self.mesh.fixed[j] && w != 0.0).collect();
+    /// The cached columns `A₀⁻¹e_j` for the free coordinates of each contact vector of
+    /// `ns`, as (index into `columns`, weight) per contact; anchored coordinates take
+    /// no load and do not move. The cache keeps [`COLUMN_CACHE`] per contact and
+    /// evicts the oldest column that none of them uses.
+    fn contact_columns(&mut self, ns: &[Sparse4]) -> Vec<Vec<(usize, f64)>> {
+        let needed: Vec<Vec<(usize, f64)>> =
+            ns.iter().map(|n| n.iter().copied().filter(|&(j, w)| !self.mesh.fixed[j] && w != 0.0).collect()).collect();
+        let capacity = COLUMN_CACHE * ns.len().max(1);
         let m = self.steps.current_mut();
-        for &(j, _) in &needed {
+        for &(j, _) in needed.iter().flatten() {
             if m.columns.iter().any(|(c, _)| *c == j) {
                 continue;
             }
-            // Evict the oldest column that this contact point does not use.
-            if m.columns.len() >= COLUMN_CACHE {
-                if let Some(k) = m.columns.iter().position(|(c, _)| !needed.iter().any(|(d, _)| d == c)) {
+            if m.columns.len() >= capacity {
+                if let Some(k) = m.columns.iter().position(|(c, _)| !needed.iter().flatten().any(|(d, _)| d == c)) {
                     m.columns.remove(k);
                 }
             }
             let column = m.factor.solve_local(&[(j, 1.0)]);
             m.columns.push((j, column));
         }
-        needed.into_iter().map(|(j, w)| (m.columns.iter().position(|(c, _)| *c == j).unwrap(), w)).collect()
+        needed
+            .into_iter()
+            .map(|n| n.into_iter().map(|(j, w)| (m.columns.iter().position(|(c, _)| *c == j).unwrap(), w)).collect())
+            .collect()
     }
 
     /// `xᵀ A₀⁻¹ n` for a sparse `x`, from the columns of `n`.
@@ -486,9 +497,9 @@ impl Catenary {
     }
 
     /// Residual `f_ext − M a − C v − f_int` at the end of the step for the end-of-step
-    /// coordinates `q1`, with the end-of-step contact force `extra`, into `r`; the slack
-    /// droppers into `slack`.
-    fn residual(&mut self, r: &mut [f64], extra: Option<(&Sparse4, f64)>) {
+    /// coordinates `q1`, with the end-of-step contact forces `extra` (shape, force),
+    /// into `r`; the slack droppers into `slack`.
+    fn residual(&mut self, r: &mut [f64], extra: &[(Sparse4, f64)]) {
         let n = self.motion.len();
         let (ra, rb) = self.mesh.rayleigh;
         let [qa, va, aa, dq] = &mut self.work;
@@ -545,8 +556,8 @@ impl Catenary {
                 }
             }
         }
-        // The contact force at the end of the step.
-        if let Some((nv, f)) = extra {
+        // The contact forces at the end of the step.
+        for (nv, f) in extra {
             for &(i, w) in nv {
                 r[i] += f * w;
             }
@@ -578,15 +589,35 @@ impl Catenary {
 
     /// Advances the catenary by one step under `load`.
     pub fn step(&mut self, load: &ContactLoad) -> Result<StepOutcome, CatenaryError> {
+        Ok(self.step_loads(std::slice::from_ref(load))?[0])
+    }
+
+    /// Advances the catenary by one step under several loads (the pan-heads of a
+    /// train's pantographs), solved together: one outcome per load, in order.
+    ///
+    /// The pan-heads' contact forces are unknowns of one small Woodbury system with
+    /// the slack droppers (the wire's step compliance couples them through
+    /// `n_aᵀ A₀⁻¹ n_b`). An elastic contact whose force comes out negative is released
+    /// and the rest solved again, until no released one pulls; a contact released
+    /// in one iteration takes part again in the next, whose residual decides anew.
+    pub fn step_loads(&mut self, loads: &[ContactLoad]) -> Result<Vec<StepOutcome>, CatenaryError> {
+        if loads.len() > MAX_CONTACTS {
+            return Err(CatenaryError::Invalid(format!("{} contact loads, more than {MAX_CONTACTS}", loads.len())));
+        }
         let h = self.options.step;
         // Weight of the end-of-step forces in the step's equation (Arnold & Brüls: 1).
         let c = 1.0;
-        let (x, nv) = match *load {
-            ContactLoad::None => (None, None),
-            ContactLoad::Force { x, .. } | ContactLoad::Head { x, .. } => (Some(x), Some(self.contact_vector(x)?)),
-        };
-        let head = match *load {
-            ContactLoad::Head { head_free, head_compliance, formulation, stiffness, .. } => {
+        let mut nvs: Vec<Option<Sparse4>> = Vec::with_capacity(loads.len());
+        for load in loads {
+            nvs.push(match *load {
+                ContactLoad::None => None,
+                ContactLoad::Force { x, .. } | ContactLoad::Head { x, .. } => Some(self.contact_vector(x)?),
+            });
+        }
+        // The pan-heads: (load index, free height, series compliance, formulation).
+        let mut heads: Vec<(usize, f64, f64, Formulation)> = Vec::new();
+        for (i, load) in loads.iter().enumerate() {
+            if let ContactLoad::Head { head_free, head_compliance, formulation, stiffness, .. } = *load {
                 if formulation == Formulation::Elastic && !(stiffness.is_finite() && stiffness > 0.0) {
                     return Err(CatenaryError::Invalid(format!("contact stiffness must be positive (got {stiffness})")));
                 }
@@ -594,28 +625,35 @@ impl Catenary {
                     Formulation::Elastic => 1.0 / stiffness,
                     Formulation::Constraint => 0.0,
                 };
-                Some((head_free, head_compliance + flex, formulation))
+                heads.push((i, head_free, head_compliance + flex, formulation));
             }
-            _ => None,
-        };
+        }
+        let head_n: Vec<Sparse4> = heads.iter().map(|&(i, ..)| nvs[i].unwrap()).collect();
         // Predictor: constant pseudo-acceleration.
         self.motion.predict(h, &mut self.q1);
-        let cols = match (head, &nv) {
-            (Some(_), Some(nv)) => self.contact_columns(nv),
-            _ => Vec::new(),
-        };
-        let ntzn = nv.map_or(0.0, |nv| self.dot_columns(&nv, &cols));
+        let cols = self.contact_columns(&head_n);
+        let nh = heads.len();
+        // n_aᵀ A₀⁻¹ n_b of the pan-heads.
+        let mut coupling = vec![0.0; nh * nh];
+        for a in 0..nh {
+            for b in 0..nh {
+                coupling[a * nh + b] = self.dot_columns(&head_n[a], &cols[b]);
+            }
+        }
         let mut r = std::mem::take(&mut self.r);
-        let mut lambda = self.last_contact.map_or(0.0, |l| l.1);
-        let mut in_contact = false;
+        let mut lambda: Vec<f64> = heads.iter().map(|&(i, ..)| self.last_forces.get(i).copied().unwrap_or(0.0)).collect();
+        let mut in_contact = vec![false; nh];
         let mut iterations = 0;
+        let mut extra: Vec<(Sparse4, f64)> = Vec::with_capacity(loads.len());
         let result = loop {
-            let extra = match (*load, &nv) {
-                (ContactLoad::Force { force, .. }, Some(nv)) => Some((nv, force)),
-                (ContactLoad::Head { .. }, Some(nv)) => Some((nv, lambda)),
-                _ => None,
-            };
-            self.residual(&mut r, extra);
+            extra.clear();
+            for (load, nv) in loads.iter().zip(&nvs) {
+                if let (ContactLoad::Force { force, .. }, Some(nv)) = (*load, nv) {
+                    extra.push((*nv, force));
+                }
+            }
+            extra.extend(head_n.iter().zip(&lambda).map(|(nv, &l)| (*nv, l)));
+            self.residual(&mut r, &extra);
             // (The first residual needs no norm: a solve follows anyway.)
             let residual_norm = if iterations > 0 { r.iter().fold(0.0f64, |m, v| m.max(v.abs())) } else { f64::INFINITY };
             if iterations > 0 && residual_norm < self.options.force_tolerance {
@@ -626,11 +664,11 @@ impl Catenary {
             }
             iterations += 1;
             let slack = std::mem::take(&mut self.slack);
-            // The contact force is an unknown of the linear system: take it out of r.
-            if let (Some(_), Some(nv)) = (head, &nv) {
+            // The contact forces are unknowns of the linear system: take them out of r.
+            for (nv, &l) in head_n.iter().zip(&lambda) {
                 for &(i, w) in nv {
                     if !self.mesh.fixed[i] {
-                        r[i] -= c * lambda * w;
+                        r[i] -= c * l * w;
                     }
                 }
             }
@@ -638,10 +676,12 @@ impl Catenary {
             m.factor.solve_in_place(&mut r);
             let y = &r;
             let dz = &m.dropper_z;
-            // Small system (Woodbury): μ for the slack droppers, then λ for the contact.
+            // Small system (Woodbury): μ for the slack droppers, then λ for each
+            // pan-head in contact.
             let ns = slack.len();
-            let solve_small = |with_contact: bool| -> Option<Vec<f64>> {
-                let m = ns + usize::from(with_contact);
+            let solve_small = |active: &[bool]| -> Option<Vec<f64>> {
+                let heads_in: Vec<usize> = (0..nh).filter(|&a| active[a]).collect();
+                let m = ns + heads_in.len();
                 let mut a = vec![0.0; m * m];
                 let mut b = vec![0.0; m];
                 for (p, &i) in slack.iter().enumerate() {
@@ -651,36 +691,54 @@ impl Catenary {
                     }
                     a[p * m + p] -= 1.0 / (c * k);
                     b[p] = dot4(&self.dropper_u[i], y);
-                    if with_contact {
-                        a[p * m + ns] = -c * self.dot_columns(&self.dropper_u[i], &cols);
+                    for (e, &h) in heads_in.iter().enumerate() {
+                        a[p * m + ns + e] = -c * self.dot_columns(&self.dropper_u[i], &cols[h]);
                     }
                 }
-                if let (true, Some((free, flex, _)), Some(nv)) = (with_contact, head, &nv) {
+                for (e, &h) in heads_in.iter().enumerate() {
+                    let (row, nv, (_, free, flex, _)) = (ns + e, &head_n[h], heads[h]);
                     for (s, &j) in slack.iter().enumerate() {
-                        a[ns * m + s] = -dot4_local(nv, &dz[j]);
+                        a[row * m + s] = -dot4_local(nv, &dz[j]);
                     }
-                    a[ns * m + ns] = c * ntzn + flex;
-                    b[ns] = free - dot4(nv, &self.q1) - dot4(nv, y);
+                    for (f, &g) in heads_in.iter().enumerate() {
+                        a[row * m + ns + f] = c * coupling[h * nh + g];
+                    }
+                    a[row * m + row] += flex;
+                    b[row] = free - dot4(nv, &self.q1) - dot4(nv, y);
                 }
-                dense_solve(&mut a, &mut b, m).then_some(b)
+                if !dense_solve(&mut a, &mut b, m) {
+                    return None;
+                }
+                // Back to one entry per pan-head (0 for those released).
+                let mut sol = b[..ns].to_vec();
+                let mut e = 0;
+                for &on in active {
+                    sol.push(if on { e += 1; b[ns + e - 1] } else { 0.0 });
+                }
+                Some(sol)
             };
-            let Some(mut sol) = solve_small(head.is_some()) else {
+            let mut active = vec![true; nh];
+            let sol = loop {
+                let Some(sol) = solve_small(&active) else { break None };
+                let mut released = false;
+                for (a, &(_, _, _, formulation)) in heads.iter().enumerate() {
+                    if active[a] && formulation == Formulation::Elastic && sol[ns + a] < 0.0 {
+                        active[a] = false;
+                        released = true;
+                    }
+                }
+                if !released {
+                    break Some(sol);
+                }
+            };
+            let Some(sol) = sol else {
                 break Err(CatenaryError::Invalid("singular contact/dropper system".into()));
             };
-            in_contact = false;
-            if let Some((_, _, formulation)) = head {
-                lambda = sol[ns];
-                in_contact = true;
-                if formulation == Formulation::Elastic && lambda < 0.0 {
-                    lambda = 0.0;
-                    in_contact = false;
-                    match solve_small(false) {
-                        Some(s) => sol = s,
-                        None => break Err(CatenaryError::Invalid("singular dropper system".into())),
-                    }
-                }
+            for a in 0..nh {
+                in_contact[a] = active[a];
+                lambda[a] = sol[ns + a];
             }
-            // Δq = y − Z_S μ + c A₀⁻¹n λ.
+            // Δq = y − Z_S μ + c Σ A₀⁻¹n λ.
             for (q1, y) in self.q1.iter_mut().zip(y.iter()) {
                 *q1 += y;
             }
@@ -688,9 +746,9 @@ impl Catenary {
             for (p, &j) in slack.iter().enumerate() {
                 m.dropper_z[j].add_scaled_to(-sol[p], &mut self.q1);
             }
-            if in_contact {
-                for &(k, w) in &cols {
-                    m.columns[k].1.add_scaled_to(c * w * lambda, &mut self.q1);
+            for a in (0..nh).filter(|&a| in_contact[a]) {
+                for &(k, w) in &cols[a] {
+                    m.columns[k].1.add_scaled_to(c * w * lambda[a], &mut self.q1);
                 }
             }
             // Linearised wires: the update is exact unless a dropper changed state.
@@ -705,28 +763,32 @@ impl Catenary {
         // Finish: velocities and accelerations at n+1.
         self.motion.advance(h, &mut self.q1);
         self.t += h;
-        let force = match *load {
-            ContactLoad::None => 0.0,
-            ContactLoad::Force { force, .. } => force,
-            ContactLoad::Head { .. } => lambda,
-        };
-        self.last_contact = x.map(|x| (x, force));
-        let wire_z = nv.map_or(0.0, |nv| dot4(&nv, self.motion.q()));
-        let in_contact = match *load {
-            ContactLoad::Head { .. } => in_contact,
-            _ => force != 0.0,
-        };
-        Ok(StepOutcome { force, wire_z, in_contact, iterations })
+        let mut outcomes = Vec::with_capacity(loads.len());
+        let mut next = heads.iter().map(|&(i, ..)| i).zip(lambda.iter().zip(&in_contact)).peekable();
+        for (i, (load, nv)) in loads.iter().zip(&nvs).enumerate() {
+            let (force, in_contact) = match *load {
+                ContactLoad::None => (0.0, false),
+                ContactLoad::Force { force, .. } => (force, force != 0.0),
+                ContactLoad::Head { .. } => {
+                    let (j, (&l, &on)) = next.next().unwrap();
+                    debug_assert_eq!(i, j);
+                    (l, on)
+                }
+            };
+            let wire_z = nv.map_or(0.0, |nv| dot4(&nv, self.motion.q()));
+            outcomes.push(StepOutcome { force, wire_z, in_contact, iterations });
+        }
+        self.last_forces = outcomes.iter().map(|o| o.force).collect();
+        Ok(outcomes)
     }
 
-    /// Writes the dynamic state (FMI get/set state): time, last contact (position
-    /// and force), and the integrator's state. The step size is an option, set again
-    /// by whoever steps (the FMU before every step).
+    /// Writes the dynamic state (FMI get/set state): time, the loads' last forces,
+    /// and the integrator's state. The step size is an option, set again by whoever
+    /// steps (the FMU before every step).
     pub fn write(&self, w: &mut StateWriter) {
         w.f64(self.t);
-        w.bool(self.last_contact.is_some());
-        let (x, f) = self.last_contact.unwrap_or((0.0, 0.0));
-        w.f64s(&[x, f]);
+        w.u32(self.last_forces.len() as u32);
+        w.f64s(&self.last_forces);
         self.motion.write(w);
     }
 
@@ -734,13 +796,16 @@ impl Catenary {
     pub fn read(&mut self, r: &mut StateReader) -> Result<(), CatenaryError> {
         let state = |e: String| CatenaryError::State(format!("catenary state: {e}"));
         let t = r.f64().map_err(state)?;
-        let in_contact = r.bool().map_err(state)?;
-        let mut contact = [0.0; 2];
-        r.f64s_into(&mut contact).map_err(state)?;
+        let loads = r.u32().map_err(state)? as usize;
+        if loads > MAX_CONTACTS {
+            return Err(state(format!("{loads} contact loads, more than {MAX_CONTACTS}")));
+        }
+        let mut forces = vec![0.0; loads];
+        r.f64s_into(&mut forces).map_err(state)?;
         let mut motion = self.motion.clone();
         motion.read(r).map_err(state)?;
         self.t = t;
-        self.last_contact = in_contact.then_some((contact[0], contact[1]));
+        self.last_forces = forces;
         self.motion = motion;
         Ok(())
     }
@@ -749,7 +814,7 @@ impl Catenary {
     pub fn reset(&mut self) {
         self.t = 0.0;
         self.motion.rest_at(&self.statics.q);
-        self.last_contact = None;
+        self.last_forces.clear();
     }
 
     /// Sets the coordinates and velocities (initial conditions) and the accelerations
@@ -757,7 +822,7 @@ impl Catenary {
     /// `M a = f_ext − C v − f_int`.
     pub fn set_motion(&mut self, q: &[f64], v: &[f64]) -> Result<(), CatenaryError> {
         self.motion.set_position(q, v);
-        self.last_contact = None;
+        self.last_forces.clear();
         let n = q.len();
         let (ra, rb) = self.mesh.rayleigh;
         let mut r = self.gravity.clone();
@@ -778,6 +843,63 @@ impl Catenary {
 mod tests {
     use super::*;
     use crate::catenary::design::en50318_2018_simple_catenary;
+
+    /// Two pan-heads standing 12 m apart in one span (a train at rest with two
+    /// pantographs raised), the line damped to its static state: their contact
+    /// forces and the wire's uplift under each are those of the static elasticities
+    /// superposed, `w_a = e_aa F_a + e_ab F_b`, with `F_a = F₀ − w_a / G` for each
+    /// head's series compliance `G` (head and penalty spring), within 1 %. The
+    /// elasticities come from the nonlinear statics (Newton on the static
+    /// equilibrium, [`statics::solve`]) under 100 N at one point at a time, not from
+    /// the integrator; the cross elasticity is a third of the direct one, so a step
+    /// that ignored the heads' coupling through the wire would miss by far more.
+    #[test]
+    fn two_static_heads_superpose_the_elasticities() {
+        let mut d = en50318_2018_simple_catenary();
+        d.set_span_count(2).unwrap();
+        d.evaluated_spans = 0..2;
+        // Mass-proportional damping (about critical in the lowest modes) changes no
+        // static state.
+        d.rayleigh_alpha = 8.0;
+        let mut cat = Catenary::new(&d, Options { step: 2e-3, nonlinear: false, ..Options::default() }).unwrap();
+        let (mesh, qs, wire) = (cat.mesh().clone(), cat.static_state().q.clone(), cat.layout().unwrap().contact);
+        let shape = |x: f64| mesh.vertical_shape(wire, x).unwrap();
+        // e(at, by): uplift at `at` per newton at `by`.
+        let e = |at: f64, by: f64| {
+            let mut load = vec![0.0; mesh.ndof()];
+            for (i, s) in shape(by) {
+                load[i] += 100.0 * s;
+            }
+            let q = statics::solve(&mesh, &qs, &load, &[]).unwrap().q;
+            shape(at).iter().map(|&(i, s)| s * (q[i] - qs[i])).sum::<f64>() / 100.0
+        };
+        let (xa, xb) = (20.0, 32.0);
+        let (f0, k) = (60.0, 5e4);
+        let g = 5e-4 + 1.0 / k;
+        let (eaa, eab, eba, ebb) = (e(xa, xa), e(xa, xb), e(xb, xa), e(xb, xb));
+        assert!(eab > 0.3 * eaa && eba > 0.3 * ebb, "{eaa} {eab} {eba} {ebb}");
+        // (E + G I) F = F₀ G.
+        let det = (eaa + g) * (ebb + g) - eab * eba;
+        let fa = f0 * g * (ebb + g - eab) / det;
+        let fb = f0 * g * (eaa + g - eba) / det;
+        let (wa, wb) = (eaa * fa + eab * fb, eba * fa + ebb * fb);
+        let head = |x: f64, cat: &Catenary| ContactLoad::Head {
+            x,
+            head_free: cat.contact_wire_height(x).unwrap() + f0 * g,
+            head_compliance: 5e-4,
+            formulation: Formulation::Elastic,
+            stiffness: k,
+        };
+        let loads = [head(xa, &cat), head(xb, &cat)];
+        let mut out = Vec::new();
+        for _ in 0..1500 {
+            out = cat.step_loads(&loads).unwrap();
+        }
+        let close = |a: f64, b: f64| (a / b - 1.0).abs() < 0.01;
+        assert!(close(out[0].force, fa) && close(out[1].force, fb), "forces {} {} vs {fa} {fb}", out[0].force, out[1].force);
+        let (ua, ub) = (cat.uplift_at(xa).unwrap(), cat.uplift_at(xb).unwrap());
+        assert!(close(ua, wa) && close(ub, wb), "uplifts {ua} {ub} vs {wa} {wb}");
+    }
 
     /// A pan-head running over two spans with steps alternating between 1 ms, 1.5 ms
     /// and 0.5 ms: each size is factorised once (coming back to it finds the same

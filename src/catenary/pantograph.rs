@@ -67,6 +67,20 @@ pub fn solve_contact(formulation: Formulation, stiffness: f64, d: f64, g_head: f
     }
 }
 
+/// A pan-head over one step, before its contact force is known: where it touches
+/// the wire at the end of the step, its height then without contact force, and how
+/// far it moves down per newton of contact force (the pantograph's step compliance,
+/// [`Prediction::head_compliance`]).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Head {
+    /// Contact point along the line at `t + h` [m].
+    pub x: f64,
+    /// Head height at `t + h` without contact force [m above rail].
+    pub free: f64,
+    /// [m/N].
+    pub compliance: f64,
+}
+
 /// The catenary as the pantograph's contact sees it: one implicit step of the line
 /// with the pan-head's linear response at the contact point. The FMU couples a line
 /// and a [`Pantograph`] through it.
@@ -82,12 +96,12 @@ pub trait ContactWire: Send {
     fn uplift(&self, x: f64) -> f64;
     /// Current uplift of the contact wire at every support, `spans + 1` values [m].
     fn support_uplift(&self) -> Vec<f64>;
-    /// One step to `t + h`, the contact point at `x` (its position at `t + h`); the
-    /// head would be at the absolute height `head_free` without contact force and
-    /// moves down by `head_compliance` per newton of it. The line solves the contact
-    /// force with its own compliance at `x` (as [`solve_contact`] does) consistently
-    /// with its nonlinear part, applies it and returns it [N, upwards on the wire].
-    fn step(&mut self, x: f64, head_free: f64, head_compliance: f64, formulation: Formulation, stiffness: f64) -> Result<f64, String>;
+    /// One step to `t + h` under the pan-heads `heads` (one per raised pantograph).
+    /// The line solves their contact forces with its own compliance (as
+    /// [`solve_contact`] does for one head) consistently with its nonlinear part and
+    /// with each other (a head moves the wire under the others), applies them and
+    /// returns them in order [N, upwards on the wire].
+    fn step(&mut self, heads: &[Head], formulation: Formulation, stiffness: f64) -> Result<Vec<f64>, String>;
     /// Writes the line's state, for FMU state serialisation.
     fn write(&self, w: &mut StateWriter);
     /// Restores what [`ContactWire::write`] wrote.

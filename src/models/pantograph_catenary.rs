@@ -4,7 +4,7 @@
 use crate::catenary::design::{CatenaryDesign, PantographDesign, Preset, Stage};
 use std::path::Path;
 use crate::catenary::dynamics::{Catenary, ContactLoad, Options};
-use crate::catenary::pantograph::{ContactWire, Formulation, Pantograph};
+use crate::catenary::pantograph::{ContactWire, Formulation, Head, Pantograph};
 use crate::catenary::statistics::ContactStatistics;
 use crate::solver::GeneralizedAlpha;
 use railfmu_fmi::{
@@ -84,11 +84,85 @@ pub enum V {
     Wires,
     CatenaryFile,
     PantographFile,
+    PantographCount,
+    HeadHalfWidth,
+    BaseY,
+    ContactLateral,
 }
 
 impl From<V> for u32 {
     fn from(v: V) -> u32 {
         v as u32
+    }
+}
+
+/// Pantographs the FMU declares variables for: the first under the names without an
+/// index (`contact.force`, `pantograph.base_z`, `stats.std`, as with one
+/// pantograph), the trailing ones as `pantograph[k].…`, k = 2, 3.
+pub const PANTOGRAPHS: usize = 3;
+
+/// Value reference of the first variable of the trailing pantographs; each takes
+/// [`PER_PANTOGRAPH`] references from there, in the order of [`Refs`].
+const TRAILING_BASE: u32 = V::ContactLateral as u32 + 1;
+const PER_PANTOGRAPH: u32 = 20;
+
+/// The value references of one pantograph's variables.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+struct Refs {
+    /// Its distance behind the first (none for the first).
+    offset: Option<u32>,
+    uplift_force: u32,
+    base_z: u32,
+    base_y: u32,
+    force: u32,
+    force_filtered: u32,
+    loss: u32,
+    position: u32,
+    lateral: u32,
+    head_z: u32,
+    uplift: u32,
+    base_force: u32,
+    /// mean, std, max, min, stat_max, stat_min, loss_percent, support_uplift_max.
+    stats: [u32; 8],
+}
+
+impl Refs {
+    /// The references of pantograph `k` (0: the first).
+    fn of(k: usize) -> Refs {
+        use V::*;
+        if k == 0 {
+            return Refs {
+                offset: None,
+                uplift_force: UpliftForce as u32,
+                base_z: BaseZ as u32,
+                base_y: BaseY as u32,
+                force: ContactForce as u32,
+                force_filtered: ContactForceFiltered as u32,
+                loss: ContactLoss as u32,
+                position: ContactPosition as u32,
+                lateral: ContactLateral as u32,
+                head_z: HeadZ as u32,
+                uplift: Uplift as u32,
+                base_force: BaseForce as u32,
+                stats: [StatsMean, StatsStd, StatsMax, StatsMin, StatsStatMax, StatsStatMin, StatsLoss, StatsSupportUplift].map(|v| v as u32),
+            };
+        }
+        let b = TRAILING_BASE + (k as u32 - 1) * PER_PANTOGRAPH;
+        Refs {
+            offset: Some(b),
+            uplift_force: b + 1,
+            base_z: b + 2,
+            base_y: b + 3,
+            force: b + 4,
+            force_filtered: b + 5,
+            loss: b + 6,
+            position: b + 7,
+            lateral: b + 8,
+            head_z: b + 9,
+            uplift: b + 10,
+            base_force: b + 11,
+            stats: std::array::from_fn(|i| b + 12 + i as u32),
+        }
     }
 }
 
@@ -131,13 +205,30 @@ fn substeps(h: f64, max_step: f64) -> (usize, f64) {
 #[derive(Clone, Copy, Debug, PartialEq)]
 struct Inputs {
     speed: f64,
-    uplift_force: f64,
-    base_z: f64,
+    /// Per pantograph (all declared ones): uplift force, base height, base lateral
+    /// position.
+    pantographs: [[f64; 3]; PANTOGRAPHS],
 }
 
 impl Inputs {
     fn of(values: &Values) -> Inputs {
-        Inputs { speed: values.real(V::Speed), uplift_force: values.real(V::UpliftForce), base_z: values.real(V::BaseZ) }
+        Inputs {
+            speed: values.real(V::Speed),
+            pantographs: std::array::from_fn(|k| {
+                let r = Refs::of(k);
+                [r.uplift_force, r.base_z, r.base_y].map(|vr| values.real(vr))
+            }),
+        }
+    }
+
+    fn uplift_force(&self, k: usize) -> f64 {
+        self.pantographs[k][0]
+    }
+    fn base_z(&self, k: usize) -> f64 {
+        self.pantographs[k][1]
+    }
+    fn base_y(&self, k: usize) -> f64 {
+        self.pantographs[k][2]
     }
 
     /// The inputs `k/n` of the way to `to` (exactly `to` at `k = n`).
@@ -147,11 +238,18 @@ impl Inputs {
         }
         let w = k as f64 / n as f64;
         let lerp = |a: f64, b: f64| a + (b - a) * w;
-        Inputs { speed: lerp(self.speed, to.speed), uplift_force: lerp(self.uplift_force, to.uplift_force), base_z: lerp(self.base_z, to.base_z) }
+        Inputs {
+            speed: lerp(self.speed, to.speed),
+            pantographs: std::array::from_fn(|p| std::array::from_fn(|i| lerp(self.pantographs[p][i], to.pantographs[p][i]))),
+        }
     }
 
-    fn as_array(&self) -> [f64; 3] {
-        [self.speed, self.uplift_force, self.base_z]
+    fn as_vec(&self) -> Vec<f64> {
+        std::iter::once(self.speed).chain(self.pantographs.iter().flatten().copied()).collect()
+    }
+
+    fn from_slice(x: &[f64]) -> Inputs {
+        Inputs { speed: x[0], pantographs: std::array::from_fn(|p| std::array::from_fn(|i| x[1 + 3 * p + i])) }
     }
 }
 
@@ -168,7 +266,7 @@ fn variables() -> Vec<Variable> {
     let calc = |v: V, name: &'static str, q: Q, desc: &'static str| {
         Variable::real(v, name, 0.0).calculated_parameter().quantity(q).describe(desc)
     };
-    vec![
+    let mut v = vec![
         Variable::real(Speed, "speed", 250.0 / 3.6).input().quantity(Q::Velocity).min(0.0).max(150.0).describe("Train speed: the contact point moves along the contact wire at this speed"),
         Variable::real(UpliftForce, "pantograph.uplift_force", 0.0).input().quantity(Q::Force).describe("Additional (control) uplift force on the lowest frame, on top of pantograph.static_uplift and the aerodynamic force"),
         Variable::real(BaseZ, "pantograph.base_z", 0.0).input().quantity(Q::Length).min(-0.5).max(0.5).describe("Vertical displacement of the roof mounting (from the vehicle), upwards"),
@@ -238,7 +336,54 @@ fn variables() -> Vec<Variable> {
         Variable::string(Wires, "catenary.wires", "linearised").parameter().describe("linearised: wires linearised about the static state, droppers (tension-only) and contact exact, one solve per step; exact: the wires' geometrically exact elastic forces by modified Newton (about 4 times slower, same EN 50318 statistics within 1 N)"),
         Variable::string(CatenaryFile, "catenary.file", "").parameter().describe("Line file (JSON): an absolute path or a file in the FMU's resources (lines/EN50318-2002.json, lines/EN50318-2018-simple.json: the presets' lines); empty: the preset's line. The catenary parameters above override it when set"),
         Variable::string(PantographFile, "pantograph.file", "").parameter().describe("Pantograph file (JSON, 1 to 8 lumped masses): an absolute path or a file in the FMU's resources (pantographs/EN50318-2002.json, pantographs/EN50318-2018.json: the presets' pantographs); empty: the preset's. The pantograph parameters above override it when set"),
-    ]
+        Variable::integer(PantographCount, "pantograph.count", 1).parameter().min(1.0).max(PANTOGRAPHS as f64).describe("Number of raised pantographs, 1 to 3, all of pantograph.file's design: the first has the variables without an index (pantograph.base_z, contact.force, stats.std, ...), the trailing ones pantograph[k].*, at pantograph[k].offset behind it; they run over the same line and see each other's waves"),
+        Variable::real(HeadHalfWidth, "pantograph.head_half_width", 0.8).parameter().quantity(Q::Length).min(0.05).max(1.5).describe("Half the length of the pan-head across the track (EN 50367: 1600 mm head, 0.8 m): a contact point further out from the head's centre (contact.lateral) is a dewirement, the step ends with fmi2Discard"),
+        Variable::real(BaseY, "pantograph.base_y", 0.0).input().quantity(Q::Length).min(-0.5).max(0.5).describe("Lateral displacement of the pantograph (the pan-head's centre) from the track centre line, positive to the left (from the vehicle)"),
+        out(ContactLateral, "contact.lateral", Q::Length, "Lateral position of the contact point on the pan-head from its centre, positive to the left: the stagger of the contact wire (linear between its supports) less pantograph.base_y"),
+    ];
+    for k in 1..PANTOGRAPHS {
+        v.extend(trailing_variables(k));
+    }
+    v
+}
+
+/// The variables of trailing pantograph `k` (1-based name `k + 1`), in the order of
+/// their references ([`Refs::of`]).
+fn trailing_variables(k: usize) -> Vec<Variable> {
+    let r = Refs::of(k);
+    let n = k + 1;
+    let name = |s: &str| format!("pantograph[{n}].{s}");
+    let out = |vr: u32, s: &str, q: Q, desc: &'static str| Variable::real(vr, name(s), 0.0).output().quantity(q).describe(desc).depends_on::<u32>(&[]);
+    let input = |vr: u32, s: &str, q: Q, desc: &'static str| Variable::real(vr, name(s), 0.0).input().quantity(q).describe(desc);
+    let stats = [
+        ("stats.mean", "Mean of its filtered contact force over the evaluated spans (so far)"),
+        ("stats.std", "Standard deviation of its filtered contact force over the evaluated spans"),
+        ("stats.max", "Maximum of its filtered contact force over the evaluated spans"),
+        ("stats.min", "Minimum of its filtered contact force over the evaluated spans"),
+        ("stats.stat_max", "Its statistical maximum, mean + 3 std"),
+        ("stats.stat_min", "Its statistical minimum, mean - 3 std"),
+        ("stats.loss_percent", "Share of the time in the evaluated spans with loss of its contact, in percent"),
+        ("stats.support_uplift_max", "Largest uplift of the contact wire at a support of the evaluated spans while this pantograph is the nearest to it"),
+    ];
+    let mut v = vec![
+        Variable::real(r.offset.unwrap(), name("offset"), 200.0 * k as f64).parameter().quantity(Q::Length).min(0.0).max(2000.0).describe("Distance of this pantograph behind the first along the train (used when pantograph.count reaches it; larger than the one before)"),
+        input(r.uplift_force, "uplift_force", Q::Force, "Additional (control) uplift force on its lowest frame, as pantograph.uplift_force"),
+        input(r.base_z, "base_z", Q::Length, "Vertical displacement of its roof mounting, upwards").min(-0.5).max(0.5),
+        input(r.base_y, "base_y", Q::Length, "Its lateral displacement from the track centre line, positive to the left").min(-0.5).max(0.5),
+        out(r.force, "contact.force", Q::Force, "Its contact force (unfiltered)"),
+        out(r.force_filtered, "contact.force_filtered", Q::Force, "Its contact force low-pass filtered at 20 Hz (4th-order Butterworth)"),
+        Variable { variability: Variability::Discrete, ..Variable::boolean(r.loss, name("contact.loss"), false).output().describe("Its pan-head has lost contact with the wire").depends_on::<u32>(&[]) },
+        out(r.position, "contact.position", Q::Length, "Distance of its contact point along the catenary from the first support"),
+        out(r.lateral, "contact.lateral", Q::Length, "Lateral position of its contact point on its pan-head, as contact.lateral"),
+        out(r.head_z, "head_z", Q::Length, "Height of its pan-head above the rail"),
+        out(r.uplift, "contact_wire.uplift", Q::Length, "Uplift of the contact wire at its contact point, from its static position"),
+        out(r.base_force, "base_force", Q::Force, "Its force on the roof, positive downwards"),
+    ];
+    for (vr, (s, desc)) in r.stats.into_iter().zip(stats) {
+        let q = if s == "stats.loss_percent" { Q::Ratio } else if s == "stats.support_uplift_max" { Q::Length } else { Q::Force };
+        v.push(out(vr, s, q, desc));
+    }
+    v
 }
 
 const DOCUMENTATION: &str = include_str!("pantograph_catenary.html");
@@ -254,26 +399,39 @@ impl Clone for PantographCatenary {
     }
 }
 
+/// One raised pantograph of the train.
+#[derive(Clone)]
+struct Unit {
+    pantograph: Pantograph,
+    stats: ContactStatistics,
+    /// Distance behind the first pantograph [m] (0 for the first).
+    offset: f64,
+    /// Contact force at the end of the last step [N].
+    force: f64,
+}
+
 /// Everything an initialized instance holds.
 struct Run {
     catenary: CatenaryDesign,
     line: Box<dyn ContactWire>,
-    pantograph: Pantograph,
-    stats: ContactStatistics,
+    /// The raised pantographs, the first (leading) one first.
+    units: Vec<Unit>,
     formulation: Formulation,
     contact_stiffness: f64,
     /// Head height at which the pantograph delivers its static uplift (u = 0): the
     /// mean static height of the contact wire [m].
     head_ref: f64,
+    /// Half length of the pan-head across the track [m].
+    head_half_width: f64,
+    /// Contact point of the first pantograph along the line [m].
     x: f64,
-    force: f64,
     /// Largest integration step, `solver.step` [s].
     max_step: f64,
     /// The inputs at the last communication point, where the next step's ramps
     /// start (and what the outputs were computed with).
     inputs: Inputs,
-    /// Indices of the supports of the evaluation section.
-    supports: Vec<usize>,
+    /// Indices and positions of the supports of the evaluation section.
+    supports: Vec<(usize, f64)>,
 }
 
 impl Clone for Run {
@@ -281,13 +439,12 @@ impl Clone for Run {
         Run {
             catenary: self.catenary.clone(),
             line: self.line.boxed_clone(),
-            pantograph: self.pantograph.clone(),
-            stats: self.stats.clone(),
+            units: self.units.clone(),
             formulation: self.formulation,
             contact_stiffness: self.contact_stiffness,
             head_ref: self.head_ref,
+            head_half_width: self.head_half_width,
             x: self.x,
-            force: self.force,
             max_step: self.max_step,
             inputs: self.inputs,
             supports: self.supports.clone(),
@@ -430,9 +587,12 @@ impl ContactWire for AncfLine {
     fn support_uplift(&self) -> Vec<f64> {
         self.cat.support_uplift()
     }
-    fn step(&mut self, x: f64, head_free: f64, head_compliance: f64, formulation: Formulation, stiffness: f64) -> Result<f64, String> {
-        let load = ContactLoad::Head { x, head_free, head_compliance, formulation, stiffness };
-        self.cat.step(&load).map(|o| o.force).map_err(|e| e.to_string())
+    fn step(&mut self, heads: &[Head], formulation: Formulation, stiffness: f64) -> Result<Vec<f64>, String> {
+        let loads: Vec<ContactLoad> = heads
+            .iter()
+            .map(|h| ContactLoad::Head { x: h.x, head_free: h.free, head_compliance: h.compliance, formulation, stiffness })
+            .collect();
+        Ok(self.cat.step_loads(&loads).map_err(|e| e.to_string())?.iter().map(|o| o.force).collect())
     }
     fn set_step(&mut self, h: f64) -> Result<(), String> {
         self.cat.set_step(h).map_err(|e| e.to_string())
@@ -484,61 +644,100 @@ impl Run {
                 line.length()
             ));
         }
+        let count = values.integer(V::PantographCount);
+        if !(1..=PANTOGRAPHS as i32).contains(&count) {
+            return Err(format!("pantograph.count must be 1 to {PANTOGRAPHS} (got {count})"));
+        }
+        let mut offsets = vec![0.0];
+        for k in 1..count as usize {
+            let offset = values.real(Refs::of(k).offset.unwrap());
+            if !(offset > offsets[k - 1]) {
+                return Err(format!(
+                    "pantograph[{}].offset = {offset} m: each pantograph must be further behind the first than the one before ({} m)",
+                    k + 1,
+                    offsets[k - 1]
+                ));
+            }
+            offsets.push(offset);
+        }
+        let last = offsets[offsets.len() - 1];
+        if x0 < last {
+            return Err(format!(
+                "pantograph.start_position {x0} m puts pantograph[{}] {last} m behind it off the catenary: start at {last} m or further",
+                offsets.len()
+            ));
+        }
+        let head_half_width = values.real(V::HeadHalfWidth);
         // The static uplift is the force with the head at the contact wire's mean
         // static height z_ref (the springs' preload): so the mean contact force over a
         // span tends to the uplift as the speed tends to 0, as for a real pantograph
-        // set to its nominal force at the working height. At the start the head rests
-        // on the wire there, in static equilibrium.
-        let uplift0 = pdesign.uplift(speed) + values.real(V::UpliftForce);
-        let mut pantograph = Pantograph::new(&pdesign, uplift0, GeneralizedAlpha::new(rho_inf), h);
+        // set to its nominal force at the working height. At the start each head rests
+        // on the wire under it, in static equilibrium (the line at its static state:
+        // the other heads' static forces are not on it yet).
         let samples = (line.length() / 0.5).ceil().max(1.0) as usize;
         let head_ref = (0..samples).map(|i| line.static_height((i as f64 + 0.5) * line.length() / samples as f64)).sum::<f64>() / samples as f64;
-        let base = values.real(V::BaseZ);
-        let wire = line.static_height(x0) + line.uplift(x0) - head_ref;
-        let k = pantograph.static_stiffness();
-        let head = match formulation {
-            // The penalty spring is in series: F = (U − K (δw − z_b)) / (1 + K/k_c).
-            Formulation::Elastic => wire + (uplift0 - k * (wire - base)) / (1.0 + k / contact_stiffness) / contact_stiffness,
-            Formulation::Constraint => wire,
-        };
-        let force = pantograph.set_static(head, uplift0, base);
         let (s0, s1) = catenary.evaluation_section();
-        let supports = (catenary.evaluated_spans.start..=catenary.evaluated_spans.end).collect();
-        let stats = ContactStatistics::new(h, (s0, s1))?;
+        let inputs = Inputs::of(values);
+        let mut units = Vec::with_capacity(offsets.len());
+        for (k, &offset) in offsets.iter().enumerate() {
+            let uplift0 = pdesign.uplift(speed) + inputs.uplift_force(k);
+            let mut pantograph = Pantograph::new(&pdesign, uplift0, GeneralizedAlpha::new(rho_inf), h);
+            let xk = x0 - offset;
+            let base = inputs.base_z(k);
+            let wire = line.static_height(xk) + line.uplift(xk) - head_ref;
+            let stiffness = pantograph.static_stiffness();
+            let head = match formulation {
+                // The penalty spring is in series: F = (U − K (δw − z_b)) / (1 + K/k_c).
+                Formulation::Elastic => wire + (uplift0 - stiffness * (wire - base)) / (1.0 + stiffness / contact_stiffness) / contact_stiffness,
+                Formulation::Constraint => wire,
+            };
+            let force = pantograph.set_static(head, uplift0, base);
+            units.push(Unit { pantograph, stats: ContactStatistics::new(h, (s0, s1))?, offset, force });
+        }
+        let positions = catenary.support_positions();
+        let supports = (catenary.evaluated_spans.start..=catenary.evaluated_spans.end).map(|i| (i, positions[i])).collect();
         let run = Run {
             catenary,
             line,
-            pantograph,
-            stats,
+            units,
             formulation,
             contact_stiffness,
             head_ref,
+            head_half_width,
             x: x0,
-            force,
             max_step: h,
-            inputs: Inputs::of(values),
+            inputs,
             supports,
         };
         Ok(run)
     }
 
-    /// The uplift force on the lowest frame for the inputs `u` [N].
-    fn uplift_force(&self, u: &Inputs) -> f64 {
-        self.pantograph.design().uplift(u.speed) + u.uplift_force
+    /// The uplift force on the lowest frame of pantograph `k` for the inputs `u` [N].
+    fn uplift_force(&self, u: &Inputs, k: usize) -> f64 {
+        self.units[k].pantograph.design().uplift(u.speed) + u.uplift_force(k)
+    }
+
+    /// Lateral position of the contact point of pantograph `k` on its pan-head [m],
+    /// at `x` along the line (its own contact point) with its base at `base_y`.
+    fn lateral(&self, x: f64, base_y: f64) -> f64 {
+        self.catenary.stagger_at(x).unwrap_or(f64::NAN) - base_y
     }
 
     /// Sets the step of catenary and pantograph [s].
     fn set_step(&mut self, h: f64) -> Result<(), String> {
         self.line.set_step(h)?;
-        self.pantograph.set_step(h);
+        for unit in &mut self.units {
+            unit.pantograph.set_step(h);
+        }
         Ok(())
     }
 
     /// One integration step of `h`, the inputs ramped from `from` to `to` over it
-    /// and the base moving at `vb`: the contact point moves by the mean speed (exact
-    /// for the linear ramp), uplift and base act at the end of the step (where the
-    /// method's equations hold).
-    fn step(&mut self, h: f64, from: &Inputs, to: &Inputs, vb: f64) -> Result<(), String> {
+    /// and the bases moving at `vb` (per pantograph): the contact points move by the
+    /// mean speed (exact for the linear ramp), uplift and base act at the end of the
+    /// step (where the method's equations hold). All pan-heads and the line are
+    /// solved together.
+    fn step(&mut self, h: f64, from: &Inputs, to: &Inputs, vb: &[f64]) -> Result<(), String> {
         let x1 = self.x + h * (0.5 * (from.speed + to.speed));
         if x1 > self.line.length() {
             return Err(format!(
@@ -546,33 +745,63 @@ impl Run {
                 self.line.length()
             ));
         }
-        let uplift = self.uplift_force(to);
-        let prediction = self.pantograph.predict(uplift, (to.base_z, vb));
-        let head_free = self.head_ref + prediction.head_free();
-        let g_head = prediction.head_compliance();
-        let force = self.line.step(x1, head_free, g_head, self.formulation, self.contact_stiffness)?;
-        // A contact force of this size is no pantograph's: the integration diverged
-        // (the constraint contact's multiplier can, with too little numerical damping).
-        if !(force.abs() < DIVERGED_FORCE) {
-            return Err(format!(
-                "the contact force diverged ({force:.3e} N) at x = {x1:.2} m: with contact.formulation = CCF lower solver.rho_inf (0 damps most) or solver.step, or use ECF"
-            ));
+        let mut predictions = Vec::with_capacity(self.units.len());
+        let mut heads = Vec::with_capacity(self.units.len());
+        for (k, unit) in self.units.iter().enumerate() {
+            let xk = x1 - unit.offset;
+            let lateral = self.lateral(xk, to.base_y(k));
+            if !(lateral.abs() <= self.head_half_width) {
+                return Err(format!(
+                    "dewirement: the contact wire would be {lateral:.3} m from the centre of the pan-head of {} at x = {xk:.2} m, beyond its half width pantograph.head_half_width = {} m (stagger {:.3} m, base_y {:.3} m)",
+                    name(k),
+                    self.head_half_width,
+                    self.catenary.stagger_at(xk).unwrap_or(f64::NAN),
+                    to.base_y(k)
+                ));
+            }
+            let prediction = unit.pantograph.predict(self.uplift_force(to, k), (to.base_z(k), vb[k]));
+            heads.push(Head { x: xk, free: self.head_ref + prediction.head_free(), compliance: prediction.head_compliance() });
+            predictions.push(prediction);
         }
-        self.pantograph.advance(&prediction, force);
+        let forces = self.line.step(&heads, self.formulation, self.contact_stiffness)?;
+        for (k, &force) in forces.iter().enumerate() {
+            // A contact force of this size is no pantograph's: the integration diverged
+            // (the constraint contact's multiplier can, with too little numerical damping).
+            if !(force.abs() < DIVERGED_FORCE) {
+                return Err(format!(
+                    "the contact force of {} diverged ({force:.3e} N) at x = {:.2} m: with contact.formulation = CCF lower solver.rho_inf (0 damps most) or solver.step, or use ECF",
+                    name(k),
+                    heads[k].x
+                ));
+            }
+        }
         let formulation = self.formulation;
-        self.stats.push_step(h, (self.x, self.force), (x1, force), |f| contact_lost(formulation, f));
+        for ((unit, prediction), &force) in self.units.iter_mut().zip(&predictions).zip(&forces) {
+            unit.pantograph.advance(prediction, force);
+            unit.stats.push_step(h, (self.x - unit.offset, unit.force), (x1 - unit.offset, force), |f| contact_lost(formulation, f));
+            unit.force = force;
+        }
         self.x = x1;
-        self.force = force;
+        // A support's uplift counts for the pantograph nearest to it (with one, all).
         let uplifts = self.line.support_uplift();
-        for &i in &self.supports {
-            self.stats.push_support_uplift(uplifts[i]);
+        for &(i, xs) in &self.supports {
+            let nearest = (0..self.units.len()).min_by(|&a, &b| {
+                let d = |k: usize| (x1 - self.units[k].offset - xs).abs();
+                d(a).total_cmp(&d(b))
+            });
+            self.units[nearest.unwrap()].stats.push_support_uplift(uplifts[i]);
         }
         Ok(())
     }
 
-    fn lost(&self) -> bool {
-        contact_lost(self.formulation, self.force)
+    fn lost(&self, k: usize) -> bool {
+        contact_lost(self.formulation, self.units[k].force)
     }
+}
+
+/// How the messages name pantograph `k` (0: the first).
+fn name(k: usize) -> String {
+    if k == 0 { "the first pantograph".into() } else { format!("pantograph[{}]", k + 1) }
 }
 
 /// Whether the contact force `force` [N] means that the pan-head has left the wire:
@@ -634,10 +863,10 @@ impl Model for PantographCatenary {
         // the start to the one set for this step; the base at the constant rate that
         // gives.
         let from = run.inputs;
-        let vb = (to.base_z - from.base_z) / h;
+        let vb: Vec<f64> = (0..run.units.len()).map(|k| (to.base_z(k) - from.base_z(k)) / h).collect();
         for i in 0..n {
             let (a, b) = (from.towards(&to, i, n), from.towards(&to, i + 1, n));
-            if let Err(reason) = run.step(hs, &a, &b, vb) {
+            if let Err(reason) = run.step(hs, &a, &b, &vb) {
                 run.inputs = a;
                 return StepOutcome::Discard { reached: t + i as f64 * hs, reason, terminal: true };
             }
@@ -648,38 +877,41 @@ impl Model for PantographCatenary {
 
     fn update_outputs(&self, values: &mut Values) {
         let Some(run) = self.run.as_ref() else { return };
-        let x = run.x;
-        values.set_real(V::ContactForce, run.force);
-        values.set_real(V::ContactForceFiltered, run.stats.filtered);
-        values.put(V::ContactLoss as u32, railfmu_fmi::Value::Boolean(run.lost()));
-        values.set_real(V::ContactPosition, x);
-        // The penalty model's head overlaps the wire by F/k_c; report its surface.
-        let overlap = if run.formulation == Formulation::Elastic { run.force.max(0.0) / run.contact_stiffness } else { 0.0 };
-        values.set_real(V::HeadZ, run.head_ref + run.pantograph.head() - overlap);
-        values.set_real(V::Uplift, run.line.uplift(x));
-        // With the inputs the state was reached with, not those set since: the outputs
-        // depend on the inputs only through the state (no direct feedthrough, as the
-        // ModelStructure declares).
-        let uplift = run.uplift_force(&run.inputs);
-        values.set_real(V::BaseForce, run.pantograph.base_force(uplift));
-        let s = run.stats.summary();
-        values.set_real(V::StatsMean, s.mean);
-        values.set_real(V::StatsStd, s.std);
-        values.set_real(V::StatsMax, s.max);
-        values.set_real(V::StatsMin, s.min);
-        values.set_real(V::StatsStatMax, s.stat_max);
-        values.set_real(V::StatsStatMin, s.stat_min);
-        values.set_real(V::StatsLoss, s.loss_percent);
-        values.set_real(V::StatsSupportUplift, s.support_uplift_max);
+        for (k, unit) in run.units.iter().enumerate() {
+            let r = Refs::of(k);
+            let x = run.x - unit.offset;
+            values.set_real(r.force, unit.force);
+            values.set_real(r.force_filtered, unit.stats.filtered);
+            values.put(r.loss, railfmu_fmi::Value::Boolean(run.lost(k)));
+            values.set_real(r.position, x);
+            // With the inputs the state was reached with, not those set since: the
+            // outputs depend on the inputs only through the state (no direct
+            // feedthrough, as the ModelStructure declares).
+            values.set_real(r.lateral, run.lateral(x, run.inputs.base_y(k)));
+            // The penalty model's head overlaps the wire by F/k_c; report its surface.
+            let overlap = if run.formulation == Formulation::Elastic { unit.force.max(0.0) / run.contact_stiffness } else { 0.0 };
+            values.set_real(r.head_z, run.head_ref + unit.pantograph.head() - overlap);
+            values.set_real(r.uplift, run.line.uplift(x));
+            values.set_real(r.base_force, unit.pantograph.base_force(run.uplift_force(&run.inputs, k)));
+            let s = unit.stats.summary();
+            let stats = [s.mean, s.std, s.max, s.min, s.stat_max, s.stat_min, s.loss_percent, s.support_uplift_max];
+            for (vr, value) in r.stats.into_iter().zip(stats) {
+                values.set_real(vr, value);
+            }
+        }
     }
 
     fn write_state(&self, w: &mut StateWriter) {
         w.bool(self.run.is_some());
         if let Some(run) = &self.run {
-            w.f64s(&[run.x, run.force]);
-            w.f64s(&run.inputs.as_array());
-            run.pantograph.write(w);
-            w.f64s(&run.stats.state());
+            w.f64(run.x);
+            w.f64s(&run.inputs.as_vec());
+            // One block per pantograph; their number follows from the parameters.
+            for unit in &run.units {
+                w.f64(unit.force);
+                unit.pantograph.write(w);
+                w.f64s(&unit.stats.state());
+            }
             run.line.write(w);
         }
     }
@@ -691,17 +923,17 @@ impl Model for PantographCatenary {
         }
         // Rebuild from the restored parameters, then overwrite the dynamic state.
         let mut run = Run::new(values, &ctx.resources)?;
-        let mut head = [0.0; 2];
-        r.f64s_into(&mut head)?;
-        run.x = head[0];
-        run.force = head[1];
-        let mut inputs = [0.0; 3];
+        run.x = r.f64()?;
+        let mut inputs = run.inputs.as_vec();
         r.f64s_into(&mut inputs)?;
-        run.inputs = Inputs { speed: inputs[0], uplift_force: inputs[1], base_z: inputs[2] };
-        run.pantograph.read(r)?;
-        let mut stats = run.stats.state();
-        r.f64s_into(&mut stats)?;
-        run.stats.set_state(&stats)?;
+        run.inputs = Inputs::from_slice(&inputs);
+        for unit in &mut run.units {
+            unit.force = r.f64()?;
+            unit.pantograph.read(r)?;
+            let mut stats = unit.stats.state();
+            r.f64s_into(&mut stats)?;
+            unit.stats.set_state(&stats)?;
+        }
         run.line.read(r)?;
         self.run = Some(run);
         Ok(())
@@ -729,7 +961,14 @@ mod tests {
     #[test]
     fn declaration_is_consistent() {
         PantographCatenary::info().validate().unwrap();
-        assert_eq!(variables().len(), V::PantographFile as usize + 1);
+        assert_eq!(variables().len(), TRAILING_BASE as usize + (PANTOGRAPHS - 1) * PER_PANTOGRAPH as usize);
+        // The trailing pantographs' references in their declared order.
+        let vars = variables();
+        for k in 1..PANTOGRAPHS {
+            let r = Refs::of(k);
+            assert_eq!(vars[r.offset.unwrap() as usize].name, format!("pantograph[{}].offset", k + 1));
+            assert_eq!(vars[r.stats[7] as usize].name, format!("pantograph[{}].stats.support_uplift_max", k + 1));
+        }
     }
 
     #[test]
@@ -918,6 +1157,76 @@ mod tests {
         a.update_outputs(&mut out);
         let expected = 0.01 * 0.5 * (v0 + 50.0) + 50.0 * (t - 0.01);
         assert!((out.real(V::ContactPosition) - expected).abs() < 4e-9 * expected, "{} vs {expected}", out.real(V::ContactPosition));
+    }
+
+    /// Two pantographs 30 m apart: `contact.lateral` of each is the stagger of the
+    /// 2002 line (±0.2 m alternating, straight between the supports 60 m apart) at
+    /// its own contact point less its base's lateral position, to rounding; a state
+    /// saved with both continues identically in a fresh instance; a base moved so
+    /// far that the wire would leave a pan-head ends the step with a terminal discard
+    /// that says dewirement.
+    #[test]
+    fn contact_lateral_follows_the_stagger_and_dewirement_discards() {
+        let ctx = Context { resources: ".".into(), tolerance: None, start_time: 0.0, stop_time: None };
+        let mut v = two_spans();
+        let trailing = Refs::of(1);
+        v.put(V::PantographCount as u32, Value::Integer(2));
+        v.set_real(trailing.offset.unwrap(), 30.0);
+        v.set_real(V::StartPosition, 40.0);
+        v.set_real(V::BaseY, 0.1);
+        v.set_real(trailing.base_y, -0.05);
+        v.set_real(V::HeadHalfWidth, 0.4);
+        let mut m = PantographCatenary::new();
+        m.initialize(&ctx, &mut v).unwrap();
+        let stagger = |x: f64| {
+            let i = (x / 60.0).floor().min(1.0);
+            let a = if i == 0.0 { 0.2 } else { -0.2 };
+            a - 2.0 * a * (x - 60.0 * i) / 60.0
+        };
+        let mut t = 0.0;
+        let mut saved = None;
+        for k in 0..40 {
+            assert_eq!(m.do_step(&ctx, &v, t, 0.02), StepOutcome::Completed, "step {k}");
+            t += 0.02;
+            let mut out = v.clone();
+            m.update_outputs(&mut out);
+            for (r, y) in [(Refs::of(0), 0.1), (trailing, -0.05)] {
+                let x = out.real(r.position);
+                assert!((out.real(r.lateral) - (stagger(x) - y)).abs() < 1e-12, "x = {x}: {} vs {}", out.real(r.lateral), stagger(x) - y);
+            }
+            assert!((out.real(V::ContactPosition) - out.real(trailing.position) - 30.0).abs() < 1e-9);
+            if k == 20 {
+                let mut w = StateWriter::new();
+                m.write_state(&mut w);
+                saved = Some((w.into_inner(), t));
+            }
+        }
+        // Restored, it continues as the original did from the same point.
+        let (bytes, t_saved) = saved.unwrap();
+        let mut b = PantographCatenary::new();
+        b.read_state(&mut StateReader::new(&bytes), &ctx, &v).unwrap();
+        let mut a = PantographCatenary::new();
+        a.read_state(&mut StateReader::new(&bytes), &ctx, &v).unwrap();
+        a.do_step(&ctx, &v, t_saved, 0.02);
+        b.do_step(&ctx, &v, t_saved, 0.02);
+        let (mut va, mut vb) = (v.clone(), v.clone());
+        a.update_outputs(&mut va);
+        b.update_outputs(&mut vb);
+        for vr in [trailing.force, trailing.head_z, trailing.stats[1], V::ContactForce as u32] {
+            assert_eq!(va.get(vr), vb.get(vr));
+        }
+        assert_ne!(va.real(trailing.force), 0.0);
+        // The first pantograph's head is at x ≈ 95.6 m, the stagger there 0.04 m: a
+        // base 0.45 m to the right puts the wire 0.49 m from the head's centre, beyond
+        // the half width of 0.4 m, partway through the step.
+        v.set_real(V::BaseY, -0.45);
+        match m.do_step(&ctx, &v, t, 0.02) {
+            StepOutcome::Discard { reason, terminal, reached } => {
+                assert!(terminal && reason.starts_with("dewirement") && reason.contains("first pantograph") && reason.contains("0.4 m"), "{reason}");
+                assert!(reached > t && reached < t + 0.02, "{reached}");
+            }
+            other => panic!("{other:?}"),
+        }
     }
 
     /// The outputs follow the inputs only through the state (no direct feedthrough,
