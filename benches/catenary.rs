@@ -16,7 +16,8 @@
 //! Python), default preset at 300 km/h over the whole line, at the communication
 //! steps of `CATENARY_FMU_STEPS` (default `0.002,0.001`: a multiple of `solver.step`
 //! and one that takes 1 ms substeps); target: at least 10 times faster than real time
-//! at 1 ms. `CATENARY_FMU_STEPS=none` skips it.
+//! at 1 ms. `CATENARY_FMU_PANTOGRAPHS` (default `1,2`) the numbers of pantographs,
+//! 200 m apart (target with two: 8×). `CATENARY_FMU_STEPS=none` skips it.
 
 use railfmu::catenary::design::Preset;
 use railfmu::catenary::dynamics::{Catenary, ContactLoad, Options};
@@ -125,12 +126,20 @@ fn run(step: f64, element: Option<f64>, nonlinear: bool, speed: f64) -> f64 {
 }
 
 /// The FMU at communication step `h` [s] from the first support to 5 m before the
-/// end of the line at `kmh`; returns the real-time factor on CPU time.
-fn fmu_run(h: f64, kmh: f64) -> f64 {
+/// end of the line at `kmh` with `pantographs` pantographs 200 m apart (the first
+/// then starts at the trailing one's offset); returns the real-time factor on CPU
+/// time.
+fn fmu_run(h: f64, kmh: f64, pantographs: usize) -> f64 {
     let info = PantographCatenary::info();
     let vr = |name: &str| info.variables.iter().find(|v| v.name == name).unwrap_or_else(|| panic!("no variable {name}")).value_reference;
     let mut values = Values::from_start(&info.variables);
     values.put(vr("speed"), railfmu_fmi::Value::Real(kmh / 3.6));
+    values.put(vr("pantograph.count"), railfmu_fmi::Value::Integer(pantographs as i32));
+    let start = 200.0 * (pantographs - 1) as f64;
+    for k in 2..=pantographs {
+        values.put(vr(&format!("pantograph[{k}].offset")), railfmu_fmi::Value::Real(200.0 * (k - 1) as f64));
+    }
+    values.put(vr("pantograph.start_position"), railfmu_fmi::Value::Real(start));
     let ctx = Context { resources: ".".into(), tolerance: None, start_time: 0.0, stop_time: None };
     let mut model = PantographCatenary::new();
     let t0 = Instant::now();
@@ -140,7 +149,7 @@ fn fmu_run(h: f64, kmh: f64) -> f64 {
         Some(railfmu_fmi::Value::Real(l)) => *l,
         other => panic!("catenary.length: {other:?}"),
     };
-    let steps = ((length - 5.0) / (kmh / 3.6) / h).floor() as usize;
+    let steps = ((length - 5.0 - start) / (kmh / 3.6) / h).floor() as usize;
     let c1 = cpu_s();
     let mut t = 0.0;
     for _ in 0..steps {
@@ -155,7 +164,7 @@ fn fmu_run(h: f64, kmh: f64) -> f64 {
         _ => f64::NAN,
     };
     println!(
-        "FMU, communication step {:.2} ms, {kmh:.0} km/h: initialisation {build:.2} s, CPU {cpu:.2} s for {t:.2} s simulated ({:.1}× real time, {:.1} µs per step); mean {:.2} N, std {:.2} N, max {:.2} N, min {:.2} N",
+        "FMU, {pantographs} pantograph(s), communication step {:.2} ms, {kmh:.0} km/h: initialisation {build:.2} s, CPU {cpu:.2} s for {t:.2} s simulated ({:.1}× real time, {:.1} µs per step); mean {:.2} N, std {:.2} N, max {:.2} N, min {:.2} N",
         h * 1e3,
         t / cpu,
         cpu / steps as f64 * 1e6,
@@ -205,11 +214,15 @@ fn main() {
         Ok(v) => v.split(',').filter_map(|x| x.trim().parse().ok()).collect(),
         Err(_) => vec![2e-3, 1e-3],
     };
-    for &h in &fmu_steps {
-        let mut factors: Vec<f64> = (0..repeats).map(|_| fmu_run(h, 300.0)).collect();
+    let pantographs: Vec<usize> = std::env::var("CATENARY_FMU_PANTOGRAPHS")
+        .ok()
+        .map(|v| v.split(',').filter_map(|x| x.trim().parse().ok()).collect())
+        .unwrap_or_else(|| vec![1, 2]);
+    for (&h, &count) in fmu_steps.iter().flat_map(|h| pantographs.iter().map(move |c| (h, c))) {
+        let mut factors: Vec<f64> = (0..repeats).map(|_| fmu_run(h, 300.0, count)).collect();
         factors.sort_by(f64::total_cmp);
         println!(
-            "FMU at {:.2} ms communication steps: real-time factor (CPU) over {repeats} runs: median {:.1}×, best {:.1}×, worst {:.1}× (target at 1 ms: 10×)",
+            "FMU, {count} pantograph(s), at {:.2} ms communication steps: real-time factor (CPU) over {repeats} runs: median {:.1}×, best {:.1}×, worst {:.1}× (targets at 1 ms: 10× with one, 8× with two)",
             h * 1e3,
             factors[repeats / 2],
             factors[repeats - 1],

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="PantographCatenary" guid="{ab15619e-b813-e1c3-5628-5c1f801d3f25}" description="Pantograph running under an overhead contact line: ANCF contact and messenger wires with droppers, lumped-mass pantograph, penalty or constraint contact, EN 50318 contact-force statistics" author="railfmu" version="0.1.0" generationTool="railfmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="PantographCatenary" guid="{7d052502-c80c-cbb1-d674-e4377fb52281}" description="Pantograph running under an overhead contact line: ANCF contact and messenger wires with droppers, lumped-mass pantograph, penalty or constraint contact, EN 50318 contact-force statistics" author="railfmu" version="0.1.0" generationTool="railfmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="PantographCatenary" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -363,6 +363,182 @@
     <ScalarVariable name="pantograph.file" valueReference="67" description="Pantograph file (JSON, 1 to 8 lumped masses): an absolute path or a file in the FMU&apos;s resources (pantographs/EN50318-2002.json, pantographs/EN50318-2018.json: the presets&apos; pantographs); empty: the preset&apos;s. The pantograph parameters above override it when set" causality="parameter" variability="fixed" initial="exact">
       <String start=""/>
     </ScalarVariable>
+    <!-- index 69 -->
+    <ScalarVariable name="pantograph.count" valueReference="68" description="Number of raised pantographs, 1 to 3, all of pantograph.file&apos;s design: the first has the variables without an index (pantograph.base_z, contact.force, stats.std, ...), the trailing ones pantograph[k].*, at pantograph[k].offset behind it; they run over the same line and see each other&apos;s waves" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="3" start="1"/>
+    </ScalarVariable>
+    <!-- index 70 -->
+    <ScalarVariable name="pantograph.head_half_width" valueReference="69" description="Half the length of the pan-head across the track (EN 50367: 1600 mm head, 0.8 m): a contact point further out from the head&apos;s centre (contact.lateral) is a dewirement, the step ends with fmi2Discard" causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="Length" unit="m" displayUnit="mm" min="0.05" max="1.5" start="0.8"/>
+    </ScalarVariable>
+    <!-- index 71 -->
+    <ScalarVariable name="pantograph.base_y" valueReference="70" description="Lateral displacement of the pantograph (the pan-head&apos;s centre) from the track centre line, positive to the left (from the vehicle)" causality="input" variability="continuous">
+      <Real declaredType="Length" unit="m" displayUnit="mm" min="-0.5" max="0.5" start="0"/>
+    </ScalarVariable>
+    <!-- index 72 -->
+    <ScalarVariable name="contact.lateral" valueReference="71" description="Lateral position of the contact point on the pan-head from its centre, positive to the left: the stagger of the contact wire (linear between its supports) less pantograph.base_y" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Length" unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- index 73 -->
+    <ScalarVariable name="pantograph[2].offset" valueReference="72" description="Distance of this pantograph behind the first along the train (used when pantograph.count reaches it; larger than the one before)" causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="Length" unit="m" displayUnit="mm" min="0" max="2000" start="200"/>
+    </ScalarVariable>
+    <!-- index 74 -->
+    <ScalarVariable name="pantograph[2].uplift_force" valueReference="73" description="Additional (control) uplift force on its lowest frame, as pantograph.uplift_force" causality="input" variability="continuous">
+      <Real declaredType="Force" unit="N" displayUnit="kN" start="0"/>
+    </ScalarVariable>
+    <!-- index 75 -->
+    <ScalarVariable name="pantograph[2].base_z" valueReference="74" description="Vertical displacement of its roof mounting, upwards" causality="input" variability="continuous">
+      <Real declaredType="Length" unit="m" displayUnit="mm" min="-0.5" max="0.5" start="0"/>
+    </ScalarVariable>
+    <!-- index 76 -->
+    <ScalarVariable name="pantograph[2].base_y" valueReference="75" description="Its lateral displacement from the track centre line, positive to the left" causality="input" variability="continuous">
+      <Real declaredType="Length" unit="m" displayUnit="mm" min="-0.5" max="0.5" start="0"/>
+    </ScalarVariable>
+    <!-- index 77 -->
+    <ScalarVariable name="pantograph[2].contact.force" valueReference="76" description="Its contact force (unfiltered)" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Force" unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- index 78 -->
+    <ScalarVariable name="pantograph[2].contact.force_filtered" valueReference="77" description="Its contact force low-pass filtered at 20 Hz (4th-order Butterworth)" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Force" unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- index 79 -->
+    <ScalarVariable name="pantograph[2].contact.loss" valueReference="78" description="Its pan-head has lost contact with the wire" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 80 -->
+    <ScalarVariable name="pantograph[2].contact.position" valueReference="79" description="Distance of its contact point along the catenary from the first support" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Length" unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- index 81 -->
+    <ScalarVariable name="pantograph[2].contact.lateral" valueReference="80" description="Lateral position of its contact point on its pan-head, as contact.lateral" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Length" unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- index 82 -->
+    <ScalarVariable name="pantograph[2].head_z" valueReference="81" description="Height of its pan-head above the rail" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Length" unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- index 83 -->
+    <ScalarVariable name="pantograph[2].contact_wire.uplift" valueReference="82" description="Uplift of the contact wire at its contact point, from its static position" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Length" unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- index 84 -->
+    <ScalarVariable name="pantograph[2].base_force" valueReference="83" description="Its force on the roof, positive downwards" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Force" unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- index 85 -->
+    <ScalarVariable name="pantograph[2].stats.mean" valueReference="84" description="Mean of its filtered contact force over the evaluated spans (so far)" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Force" unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- index 86 -->
+    <ScalarVariable name="pantograph[2].stats.std" valueReference="85" description="Standard deviation of its filtered contact force over the evaluated spans" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Force" unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- index 87 -->
+    <ScalarVariable name="pantograph[2].stats.max" valueReference="86" description="Maximum of its filtered contact force over the evaluated spans" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Force" unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- index 88 -->
+    <ScalarVariable name="pantograph[2].stats.min" valueReference="87" description="Minimum of its filtered contact force over the evaluated spans" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Force" unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- index 89 -->
+    <ScalarVariable name="pantograph[2].stats.stat_max" valueReference="88" description="Its statistical maximum, mean + 3 std" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Force" unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- index 90 -->
+    <ScalarVariable name="pantograph[2].stats.stat_min" valueReference="89" description="Its statistical minimum, mean - 3 std" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Force" unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- index 91 -->
+    <ScalarVariable name="pantograph[2].stats.loss_percent" valueReference="90" description="Share of the time in the evaluated spans with loss of its contact, in percent" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Ratio" unit="1"/>
+    </ScalarVariable>
+    <!-- index 92 -->
+    <ScalarVariable name="pantograph[2].stats.support_uplift_max" valueReference="91" description="Largest uplift of the contact wire at a support of the evaluated spans while this pantograph is the nearest to it" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Length" unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- index 93 -->
+    <ScalarVariable name="pantograph[3].offset" valueReference="92" description="Distance of this pantograph behind the first along the train (used when pantograph.count reaches it; larger than the one before)" causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="Length" unit="m" displayUnit="mm" min="0" max="2000" start="400"/>
+    </ScalarVariable>
+    <!-- index 94 -->
+    <ScalarVariable name="pantograph[3].uplift_force" valueReference="93" description="Additional (control) uplift force on its lowest frame, as pantograph.uplift_force" causality="input" variability="continuous">
+      <Real declaredType="Force" unit="N" displayUnit="kN" start="0"/>
+    </ScalarVariable>
+    <!-- index 95 -->
+    <ScalarVariable name="pantograph[3].base_z" valueReference="94" description="Vertical displacement of its roof mounting, upwards" causality="input" variability="continuous">
+      <Real declaredType="Length" unit="m" displayUnit="mm" min="-0.5" max="0.5" start="0"/>
+    </ScalarVariable>
+    <!-- index 96 -->
+    <ScalarVariable name="pantograph[3].base_y" valueReference="95" description="Its lateral displacement from the track centre line, positive to the left" causality="input" variability="continuous">
+      <Real declaredType="Length" unit="m" displayUnit="mm" min="-0.5" max="0.5" start="0"/>
+    </ScalarVariable>
+    <!-- index 97 -->
+    <ScalarVariable name="pantograph[3].contact.force" valueReference="96" description="Its contact force (unfiltered)" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Force" unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- index 98 -->
+    <ScalarVariable name="pantograph[3].contact.force_filtered" valueReference="97" description="Its contact force low-pass filtered at 20 Hz (4th-order Butterworth)" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Force" unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- index 99 -->
+    <ScalarVariable name="pantograph[3].contact.loss" valueReference="98" description="Its pan-head has lost contact with the wire" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
+    </ScalarVariable>
+    <!-- index 100 -->
+    <ScalarVariable name="pantograph[3].contact.position" valueReference="99" description="Distance of its contact point along the catenary from the first support" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Length" unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- index 101 -->
+    <ScalarVariable name="pantograph[3].contact.lateral" valueReference="100" description="Lateral position of its contact point on its pan-head, as contact.lateral" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Length" unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- index 102 -->
+    <ScalarVariable name="pantograph[3].head_z" valueReference="101" description="Height of its pan-head above the rail" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Length" unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- index 103 -->
+    <ScalarVariable name="pantograph[3].contact_wire.uplift" valueReference="102" description="Uplift of the contact wire at its contact point, from its static position" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Length" unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- index 104 -->
+    <ScalarVariable name="pantograph[3].base_force" valueReference="103" description="Its force on the roof, positive downwards" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Force" unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- index 105 -->
+    <ScalarVariable name="pantograph[3].stats.mean" valueReference="104" description="Mean of its filtered contact force over the evaluated spans (so far)" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Force" unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- index 106 -->
+    <ScalarVariable name="pantograph[3].stats.std" valueReference="105" description="Standard deviation of its filtered contact force over the evaluated spans" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Force" unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- index 107 -->
+    <ScalarVariable name="pantograph[3].stats.max" valueReference="106" description="Maximum of its filtered contact force over the evaluated spans" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Force" unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- index 108 -->
+    <ScalarVariable name="pantograph[3].stats.min" valueReference="107" description="Minimum of its filtered contact force over the evaluated spans" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Force" unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- index 109 -->
+    <ScalarVariable name="pantograph[3].stats.stat_max" valueReference="108" description="Its statistical maximum, mean + 3 std" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Force" unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- index 110 -->
+    <ScalarVariable name="pantograph[3].stats.stat_min" valueReference="109" description="Its statistical minimum, mean - 3 std" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Force" unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- index 111 -->
+    <ScalarVariable name="pantograph[3].stats.loss_percent" valueReference="110" description="Share of the time in the evaluated spans with loss of its contact, in percent" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Ratio" unit="1"/>
+    </ScalarVariable>
+    <!-- index 112 -->
+    <ScalarVariable name="pantograph[3].stats.support_uplift_max" valueReference="111" description="Largest uplift of the contact wire at a support of the evaluated spans while this pantograph is the nearest to it" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Length" unit="m" displayUnit="mm"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -381,6 +557,39 @@
       <Unknown index="62" dependencies="" dependenciesKind=""/>
       <Unknown index="63" dependencies="" dependenciesKind=""/>
       <Unknown index="64" dependencies="" dependenciesKind=""/>
+      <Unknown index="72" dependencies="" dependenciesKind=""/>
+      <Unknown index="77" dependencies="" dependenciesKind=""/>
+      <Unknown index="78" dependencies="" dependenciesKind=""/>
+      <Unknown index="79" dependencies="" dependenciesKind=""/>
+      <Unknown index="80" dependencies="" dependenciesKind=""/>
+      <Unknown index="81" dependencies="" dependenciesKind=""/>
+      <Unknown index="82" dependencies="" dependenciesKind=""/>
+      <Unknown index="83" dependencies="" dependenciesKind=""/>
+      <Unknown index="84" dependencies="" dependenciesKind=""/>
+      <Unknown index="85" dependencies="" dependenciesKind=""/>
+      <Unknown index="86" dependencies="" dependenciesKind=""/>
+      <Unknown index="87" dependencies="" dependenciesKind=""/>
+      <Unknown index="88" dependencies="" dependenciesKind=""/>
+      <Unknown index="89" dependencies="" dependenciesKind=""/>
+      <Unknown index="90" dependencies="" dependenciesKind=""/>
+      <Unknown index="91" dependencies="" dependenciesKind=""/>
+      <Unknown index="92" dependencies="" dependenciesKind=""/>
+      <Unknown index="97" dependencies="" dependenciesKind=""/>
+      <Unknown index="98" dependencies="" dependenciesKind=""/>
+      <Unknown index="99" dependencies="" dependenciesKind=""/>
+      <Unknown index="100" dependencies="" dependenciesKind=""/>
+      <Unknown index="101" dependencies="" dependenciesKind=""/>
+      <Unknown index="102" dependencies="" dependenciesKind=""/>
+      <Unknown index="103" dependencies="" dependenciesKind=""/>
+      <Unknown index="104" dependencies="" dependenciesKind=""/>
+      <Unknown index="105" dependencies="" dependenciesKind=""/>
+      <Unknown index="106" dependencies="" dependenciesKind=""/>
+      <Unknown index="107" dependencies="" dependenciesKind=""/>
+      <Unknown index="108" dependencies="" dependenciesKind=""/>
+      <Unknown index="109" dependencies="" dependenciesKind=""/>
+      <Unknown index="110" dependencies="" dependenciesKind=""/>
+      <Unknown index="111" dependencies="" dependenciesKind=""/>
+      <Unknown index="112" dependencies="" dependenciesKind=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="48"/>
@@ -400,6 +609,39 @@
       <Unknown index="62"/>
       <Unknown index="63"/>
       <Unknown index="64"/>
+      <Unknown index="72"/>
+      <Unknown index="77"/>
+      <Unknown index="78"/>
+      <Unknown index="79"/>
+      <Unknown index="80"/>
+      <Unknown index="81"/>
+      <Unknown index="82"/>
+      <Unknown index="83"/>
+      <Unknown index="84"/>
+      <Unknown index="85"/>
+      <Unknown index="86"/>
+      <Unknown index="87"/>
+      <Unknown index="88"/>
+      <Unknown index="89"/>
+      <Unknown index="90"/>
+      <Unknown index="91"/>
+      <Unknown index="92"/>
+      <Unknown index="97"/>
+      <Unknown index="98"/>
+      <Unknown index="99"/>
+      <Unknown index="100"/>
+      <Unknown index="101"/>
+      <Unknown index="102"/>
+      <Unknown index="103"/>
+      <Unknown index="104"/>
+      <Unknown index="105"/>
+      <Unknown index="106"/>
+      <Unknown index="107"/>
+      <Unknown index="108"/>
+      <Unknown index="109"/>
+      <Unknown index="110"/>
+      <Unknown index="111"/>
+      <Unknown index="112"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>
