@@ -78,6 +78,13 @@ impl Butterworth4 {
         self.sections.iter_mut().fold(x, |y, s| s.process(y))
     }
 
+    /// Starts the filter at rest at the input `x` (its output then `x`), as if `x`
+    /// had been its input for ever.
+    pub fn start_at(&mut self, x: f64) {
+        self.sections.iter_mut().for_each(|s| s.settle(x));
+        self.started = true;
+    }
+
     fn state(&self) -> [f64; 5] {
         let [a, b] = &self.sections;
         [a.s[0], a.s[1], b.s[0], b.s[1], if self.started { 1.0 } else { 0.0 }]
@@ -144,6 +151,13 @@ impl ContactStatistics {
             support_uplift_max: 0.0,
             filtered: 0.0,
         })
+    }
+
+    /// Starts the filter at the static contact force `force` [N] of the start (so that
+    /// the filtered force starts at the force, not at 0).
+    pub fn start_at(&mut self, force: f64) {
+        self.filter.start_at(force);
+        self.filtered = force;
     }
 
     /// One sample: the contact force `force` [N] (unfiltered) with the contact point at

@@ -692,7 +692,9 @@ impl Run {
                 Formulation::Constraint => wire,
             };
             let force = pantograph.set_static(head, uplift0, base);
-            units.push(Unit { pantograph, stats: ContactStatistics::new(h, (s0, s1))?, offset, force });
+            let mut stats = ContactStatistics::new(h, (s0, s1))?;
+            stats.start_at(force);
+            units.push(Unit { pantograph, stats, offset, force });
         }
         let positions = catenary.support_positions();
         let supports = (catenary.evaluated_spans.start..=catenary.evaluated_spans.end).map(|i| (i, positions[i])).collect();
@@ -1227,6 +1229,32 @@ mod tests {
             }
             other => panic!("{other:?}"),
         }
+    }
+
+    /// The filtered contact force starts at the contact force (issue 15: it started at
+    /// 0 while the force was 119.8 N), for every pantograph.
+    #[test]
+    fn the_filtered_force_starts_at_the_force() {
+        let ctx = Context { resources: ".".into(), tolerance: None, start_time: 0.0, stop_time: None };
+        let mut v = two_spans();
+        v.put(V::PantographCount as u32, Value::Integer(2));
+        v.set_real(Refs::of(1).offset.unwrap(), 30.0);
+        v.set_real(V::StartPosition, 40.0);
+        let mut m = PantographCatenary::new();
+        m.initialize(&ctx, &mut v).unwrap();
+        let mut out = v.clone();
+        m.update_outputs(&mut out);
+        for r in [Refs::of(0), Refs::of(1)] {
+            assert!(out.real(r.force) > 100.0);
+            assert_eq!(out.real(r.force_filtered), out.real(r.force));
+        }
+        // One step on: the filter has moved from the start's force towards the new one
+        // (a low-pass step response starts without over- or undershoot).
+        let f0 = out.real(V::ContactForce);
+        assert_eq!(m.do_step(&ctx, &v, 0.0, 2e-3), StepOutcome::Completed);
+        m.update_outputs(&mut out);
+        let (f1, filtered) = (out.real(V::ContactForce), out.real(V::ContactForceFiltered));
+        assert!(f1 != f0 && filtered >= f0.min(f1) && filtered <= f0.max(f1), "{f0} -> {f1}: filtered {filtered}");
     }
 
     /// The outputs follow the inputs only through the state (no direct feedthrough,
