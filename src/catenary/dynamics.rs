@@ -734,10 +734,8 @@ impl Catenary {
             let Some(sol) = sol else {
                 break Err(CatenaryError::Invalid("singular contact/dropper system".into()));
             };
-            for a in 0..nh {
-                in_contact[a] = active[a];
-                lambda[a] = sol[ns + a];
-            }
+            in_contact.copy_from_slice(&active);
+            lambda.copy_from_slice(&sol[ns..]);
             // Δq = y − Z_S μ + c Σ A₀⁻¹n λ.
             for (q1, y) in self.q1.iter_mut().zip(y.iter()) {
                 *q1 += y;
