@@ -14,6 +14,10 @@ where
 {
     m: OMatrix<f64, Dm, Dm>,
     perm: Vec<usize>,
+    /// Per column j: one past the last nonzero row of L below the diagonal, and the
+    /// first nonzero row of U above it. The substitutions skip the zeros outside
+    /// (a multibody iteration matrix's factors are about two thirds profile).
+    profile: Vec<(usize, usize)>,
 }
 
 impl<Dm: Dim> Lu<Dm>
@@ -52,34 +56,42 @@ where
                 }
             }
         }
-        Some(Lu { m, perm })
+        let profile = (0..n)
+            .map(|j| {
+                let end = (j + 1..n).rev().find(|&i| m[(i, j)] != 0.0).map_or(j + 1, |i| i + 1);
+                let start = (0..j).find(|&i| m[(i, j)] != 0.0).unwrap_or(j);
+                (end, start)
+            })
+            .collect();
+        Some(Lu { m, perm, profile })
     }
 
-    /// Forward and back substitution by columns (axpy on contiguous storage).
+    /// Forward and back substitution by columns (axpy on contiguous storage, within
+    /// each column's profile).
     pub fn solve(&self, b: &OVector<f64, Dm>) -> OVector<f64, Dm> {
         let n = b.len();
-        let mut x = b.clone();
-        for i in 0..n {
-            x[i] = b[self.perm[i]];
+        let mut out = b.clone();
+        let (m, x) = (self.m.as_slice(), out.as_mut_slice());
+        for (xi, &p) in x.iter_mut().zip(&self.perm) {
+            *xi = b[p];
         }
-        let (m, x) = (self.m.as_slice(), x.as_mut_slice());
-        for j in 0..n {
+        for (j, &(end, _)) in self.profile.iter().enumerate() {
             let xj = x[j];
             if xj != 0.0 {
-                for (xi, l) in x[j + 1..].iter_mut().zip(&m[j * n + j + 1..(j + 1) * n]) {
+                for (xi, l) in x[j + 1..end].iter_mut().zip(&m[j * n + j + 1..j * n + end]) {
                     *xi -= l * xj;
                 }
             }
         }
-        for j in (0..n).rev() {
+        for (j, &(_, start)) in self.profile.iter().enumerate().rev() {
             x[j] /= m[j * n + j];
             let xj = x[j];
             if xj != 0.0 {
-                for (xi, u) in x[..j].iter_mut().zip(&m[j * n..j * n + j]) {
+                for (xi, u) in x[start..j].iter_mut().zip(&m[j * n + start..j * n + j]) {
                     *xi -= u * xj;
                 }
             }
         }
-        OVector::from_column_slice_generic(self.m.shape_generic().0, nalgebra::Const::<1>, x)
+        out
     }
 }
