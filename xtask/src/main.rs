@@ -41,8 +41,32 @@ fn fmu() -> Result<(), String> {
 }
 
 /// The Python virtual environment, made from the pinned requirements when missing or
-/// when the requirements changed since it was made.
+/// when the requirements changed since it was made, with the study package
+/// `python/railfmu` on its path.
 fn venv() -> Result<PathBuf, String> {
+    let python = requirements()?;
+    link_package(&python)?;
+    Ok(python)
+}
+
+/// The package is put on the environment's path by a `.pth` file naming this
+/// checkout's `python/` folder (what `pip install -e` does, without a build backend
+/// to fetch): edits take effect at once, and a moved checkout re-links on the next run.
+fn link_package(python: &Path) -> Result<(), String> {
+    let out = Command::new(python)
+        .args(["-c", "import sysconfig; print(sysconfig.get_paths()['purelib'])"])
+        .output()
+        .map_err(|e| format!("cannot run {}: {e}", python.display()))?;
+    let site = PathBuf::from(String::from_utf8_lossy(&out.stdout).trim());
+    let line = format!("{}\n", root().join("python").display());
+    let pth = site.join("railfmu-source.pth");
+    if std::fs::read_to_string(&pth).ok().as_deref() != Some(line.as_str()) {
+        std::fs::write(&pth, line).map_err(|e| format!("{}: {e}", pth.display()))?;
+    }
+    Ok(())
+}
+
+fn requirements() -> Result<PathBuf, String> {
     let dir = root().join(".venv");
     let python = dir.join("bin/python");
     let requirements = root().join("requirements.txt");
