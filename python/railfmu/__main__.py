@@ -17,6 +17,7 @@ def main(argv=None) -> int:
     where.add_argument("--serial", action="store_true", help="run in this process, without Dask")
     s.add_argument("--workers", type=int, help="workers of the local cluster (default: the CPU count)")
     s.add_argument("--results", help="results folder (default: the study file's, or STUDY.results beside it)")
+    s.add_argument("--fmu", help="the FMU to use instead of the study file's")
     s.add_argument("--max-runs", type=int, help="run at most this many of the missing runs, then stop")
     s.add_argument("--no-progress", action="store_true")
     b = sub.add_parser("bench", help="scaling of 1 and 2 workers and the overhead per run")
@@ -28,7 +29,8 @@ def main(argv=None) -> int:
         from .study import run_study
 
         summary = run_study(args.file, scheduler=args.scheduler, workers=args.workers, serial=args.serial,
-                            results=args.results, max_runs=args.max_runs, progress=not args.no_progress)
+                            results=args.results, max_runs=args.max_runs, progress=not args.no_progress,
+                            fmu=args.fmu)
         print(json.dumps(summary, indent=1, default=str))
         return 0
     from .bench import bench

@@ -10,7 +10,7 @@ quantity, the one-sided 3σ point of a normal distribution. Two estimates are gi
   Hyndman and Fan type 7) with the distribution-free confidence interval from the
   order statistics: P(X(r) ≤ ξp < X(s)) = Σ_{k=r}^{s−1} C(n,k) p^k (1−p)^(n−k)
   (David and Nagaraja, *Order Statistics*, 3rd ed., Section 7.1). Its upper end
-  needs n ≥ ln(α/2)/ln(p) samples (2 460 at 95 %): with fewer it is NaN, an honest
+  needs n ≥ ln(α/2)/ln(p) samples (2 458 at 95 %): with fewer it is NaN, an honest
   "not known from these samples";
 - the normal estimate x̄ + z_p s (z_0.9985 = 2.9677) with a bootstrap percentile
   interval (2 000 resamples, seeded, so the table is reproducible).
@@ -32,17 +32,12 @@ from statistics import NormalDist
 import numpy as np
 
 
-def _binom_cdf(k: int, n: int, p: float) -> float:
-    """P(B ≤ k), B ~ Binomial(n, p), summed in log space."""
-    if k < 0:
-        return 0.0
-    if k >= n:
-        return 1.0
-    lp, lq = math.log(p), math.log1p(-p)
-    terms = [math.lgamma(n + 1) - math.lgamma(j + 1) - math.lgamma(n - j + 1) + j * lp + (n - j) * lq
-             for j in range(k + 1)]
-    m = max(terms)
-    return min(1.0, math.exp(m) * sum(math.exp(t - m) for t in terms))
+def binomial_cdf(n: int, p: float) -> np.ndarray:
+    """P(B ≤ k) for k = 0..n, B ~ Binomial(n, p), from the pmf in log space."""
+    k = np.arange(n + 1)
+    lg = np.array([math.lgamma(j + 1) for j in range(n + 1)])
+    log_pmf = lg[n] - lg - lg[::-1] + k * math.log(p) + (n - k) * math.log1p(-p)
+    return np.minimum(np.cumsum(np.exp(log_pmf - log_pmf.max())) * math.exp(log_pmf.max()), 1.0)
 
 
 def order_statistic_interval(x, p: float, confidence: float):
@@ -50,13 +45,10 @@ def order_statistic_interval(x, p: float, confidence: float):
     confidence with α/2 on each side; an end that needs more samples is NaN."""
     x = np.sort(np.asarray(x, dtype=float))
     n, a = len(x), 0.5 * (1 - confidence)
+    cdf = binomial_cdf(n, p)  # cdf[k] = P(B ≤ k)
     # r: the largest with P(B ≤ r−1) ≤ α/2; s: the smallest with P(B ≤ s−1) ≥ 1 − α/2.
-    r = 0
-    while r + 1 <= n and _binom_cdf(r, n, p) <= a:
-        r += 1
-    s = 1
-    while s <= n and _binom_cdf(s - 1, n, p) < 1 - a:
-        s += 1
+    r = int(np.count_nonzero(cdf[:n] <= a))
+    s = int(np.argmax(cdf >= 1 - a)) + 1 if (cdf[:n] >= 1 - a).any() else n + 1
     lo = x[r - 1] if r >= 1 else math.nan
     hi = x[s - 1] if s <= n else math.nan
     return lo, hi

@@ -72,6 +72,10 @@ class StudyPlugin(WorkerPlugin):
             self.sim.close()
 
 
+def plugin_name(fmu_digest: str) -> str:
+    return f"railfmu-{fmu_digest[:12]}"
+
+
 def _run_on_worker(plugin_name, case, save_series):
     from distributed import get_worker
 
@@ -116,8 +120,8 @@ def execute(study, scheduler: str | None = None, workers: int | None = None, ser
     todo = [c for c in cases if c.id not in done]
     if max_runs is not None:
         todo = todo[:max_runs]
-    print(f"{study.name}: {len(cases)} runs, {len(cases) - len([c for c in cases if c.id not in done])} stored, "
-          f"{len(todo)} to run", file=sys.stderr)
+    stored = sum(c.id in done for c in cases)
+    print(f"{study.name}: {len(cases)} runs, {stored} stored, {len(todo)} to run", file=sys.stderr)
     bar = Progress(len(todo), study.name, progress)
     save = study.run.save_series
     t0 = time.perf_counter()
@@ -140,7 +144,7 @@ def execute(study, scheduler: str | None = None, workers: int | None = None, ser
             from distributed import as_completed
             from distributed.scheduler import KilledWorker
 
-            name = f"railfmu-{digest[:12]}"
+            name = plugin_name(digest)
             plugin = StudyPlugin(name, study.fmu.read_bytes(), study.start, study.run, study.outputs, study.metrics)
             client.register_plugin(plugin, name=name)
             t0 = time.perf_counter()
@@ -168,7 +172,7 @@ def execute(study, scheduler: str | None = None, workers: int | None = None, ser
     bar.close()
     table = store.table([c.id for c in cases])
     store.write_table(table)
-    return {"runs": len(cases), "ran": len(todo), "failed": bar.failed, "wall": wall, "table": table}
+    return {"runs": len(cases), "stored": stored, "ran": len(todo), "failed": bar.failed, "wall": wall, "table": table}
 
 
 def _client(scheduler, workers):

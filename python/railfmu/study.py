@@ -8,8 +8,8 @@ from .studyfile import load_study
 
 
 def run_study(path, scheduler=None, workers=None, serial=False, results=None, max_runs=None, progress=True,
-              client=None) -> dict:
-    study = load_study(path, results)
+              client=None, fmu=None) -> dict:
+    study = load_study(path, results, fmu)
     done = execute(study, scheduler=scheduler, workers=workers, serial=serial, max_runs=max_runs,
                    progress=progress, client=client)
     table = done.pop("table")

@@ -189,13 +189,15 @@ def case_id(values: dict) -> str:
     return hashlib.sha256(json.dumps(values, sort_keys=True).encode()).hexdigest()[:16]
 
 
-def load_study(path, results: str | None = None) -> Study:
+def load_study(path, results: str | None = None, fmu: str | None = None) -> Study:
     path = pathlib.Path(path).resolve()
     text = path.read_bytes()
     try:
         raw = json.loads(text) if path.suffix == ".json" else tomllib.loads(text.decode("utf-8"))
     except (ValueError, UnicodeDecodeError) as e:
         raise StudyError(f"{path}: {e}") from None
+    if fmu is not None:
+        raw = raw | {"study": raw.get("study", {}) | {"fmu": str(pathlib.Path(fmu).resolve())}}
     return parse_study(raw, path, results)
 
 
