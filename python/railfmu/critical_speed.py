@@ -14,7 +14,8 @@ measures the oscillation at the end of the run:
   threshold;
 - the **nonlinear critical speed** is where the limit-cycle branch ends: the lowest
   grid speed at which the large disturbance still ends in a limit cycle (amplitude
-  above the threshold, or a run that ended at the flange-climb limit), with the grid
+  above the threshold, or a run that ended with fmi2Discard at the model's limits:
+  flange climb, wheel lift), with the grid
   speed below it as the other end of its bracket. Below the linear critical speed
   the branch exists when the Hopf bifurcation is subcritical (flange contact of real
   profiles), so the nonlinear critical speed is the lower, the relevant one.
@@ -119,6 +120,7 @@ def _plot(results, spec, speed, amp, growth, others, path):
     panels = 2 if growth else 1
     fig, axs = plt.subplots(panels, 1, figsize=(8, 4.5 * panels), sharex=True, squeeze=False)
     ax = axs[0, 0]
+    discard_label = "ended with fmi2Discard (flange climb, wheel lift)"
     for k, res in enumerate(results):
         label = ", ".join(f"{a} = {res[a]}" for a in others)
         color = f"C{k}"
@@ -130,7 +132,8 @@ def _plot(results, spec, speed, amp, growth, others, path):
             ax.plot(v, a, marker, color=color, mfc="none" if "s" in marker else color, label=f"{name} {label}".strip())
             d = [i for i, r in enumerate(family) if r["status"] == "discard"]
             if d:
-                ax.plot(v[d], a[d], "x", color="k", ms=9, label="ended at the flange-climb limit" if k == 0 else None)
+                ax.plot(v[d], a[d], "x", color="k", ms=9, label=discard_label)
+                discard_label = None
         for vc, style, name in ((res["v_linear"], ":", "linear"), (res["v_nonlinear"], "-.", "nonlinear")):
             if math.isfinite(vc):
                 ax.axvline(vc * fs, color=color, ls=style, label=f"{name} critical speed {vc * fs:.1f} {su}")

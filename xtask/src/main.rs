@@ -4,7 +4,8 @@
 //! - `model-description`: regenerate the committed `modelDescription/*.xml`
 //! - `demo`: build the FMUs and run the demo scenarios through fmpy (`target/demo/`):
 //!   wheelset hunting and curving, a pantograph under the EN 50318:2002 catenary, the
-//!   Manchester vehicle in a curve, hunting and its nonlinear critical speed
+//!   Manchester vehicle in a curve, hunting and its nonlinear critical speed, and the
+//!   critical-speed study of the Wheelset on S1002/UIC60 (python -m railfmu study)
 //! - `test`: cargo tests, FMU build, and the pytest suite through fmpy
 //! - `bench`: build the FMUs and run the benchmarks (FMU stepping, track preprocessing)
 
@@ -96,6 +97,17 @@ fn main() -> ExitCode {
                 .try_for_each(|(script, model)| {
                     let fmu = target().join(format!("fmu/{model}.fmu"));
                     run(Command::new(&py).arg(script).arg("--fmu").arg(fmu).arg("--out").arg(target().join("demo")))
+                })
+                .and_then(|_| {
+                    // The critical-speed study of the Wheelset on S1002/UIC60 with Polach
+                    // creep, on a local Dask cluster: target/demo/study/bifurcation.png. A
+                    // demo starts afresh (a stored study of an older FMU is refused).
+                    let _ = std::fs::remove_dir_all(target().join("demo/study"));
+                    run(Command::new(&py)
+                        .args(["-m", "railfmu", "study", "examples/studies/wheelset_s1002_critical_speed.toml", "--fmu"])
+                        .arg(target().join("fmu/Wheelset.fmu"))
+                        .arg("--results")
+                        .arg(target().join("demo/study")))
                 })
         }),
         Some("test") => run(cargo().args(["test", "--workspace"]))
