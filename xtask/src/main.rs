@@ -7,7 +7,8 @@
 //!   Manchester vehicle in a curve, hunting and its nonlinear critical speed, and the
 //!   critical-speed study of the Wheelset on S1002/UIC60 (python -m railfmu study)
 //! - `test`: cargo tests, FMU build, and the pytest suite through fmpy
-//! - `bench`: build the FMUs and run the benchmarks (FMU stepping, track preprocessing)
+//! - `bench`: build the FMUs and run the benchmarks (FMU stepping, track preprocessing,
+//!   ..., the study tool's scaling over Dask workers and its overhead per run)
 
 use std::path::{Path, PathBuf};
 use std::process::{Command, ExitCode};
@@ -120,7 +121,12 @@ fn main() -> ExitCode {
             .and_then(|_| run(cargo().args(["bench", "--bench", "contact"])))
             .and_then(|_| run(cargo().args(["bench", "--bench", "creep"])))
             .and_then(|_| run(cargo().args(["bench", "--bench", "catenary"])))
-            .and_then(|_| run(cargo().args(["bench", "--bench", "vehicle"]))),
+            .and_then(|_| run(cargo().args(["bench", "--bench", "vehicle"])))
+            .and_then(|_| venv())
+            .and_then(|py| {
+                // The study tool: 1 and 2 Dask workers on a 40-run study, the overhead per run.
+                run(Command::new(py).args(["-m", "railfmu", "bench", "--fmu"]).arg(target().join("fmu/Wheelset.fmu")).arg("--out").arg(target().join("bench/study")))
+            }),
         _ => Err("usage: cargo xtask fmu | model-description | demo | test [pytest args] | bench".into()),
     };
     match result {
