@@ -16,8 +16,9 @@ Kinds:
   squares slope of ln|x| at its peaks (one peak per half period) against time: the
   real part of the least damped eigenvalue for a linear(ised) system, negative when
   it decays. NaN with fewer than three peaks.
-- ``unloading``: the wheel unloading ΔQ/Q = (Q0 − Q)/Q0 of a wheel load Q, Q0 its
-  value at the start of the run (the static load)
+- ``unloading``: the wheel unloading ΔQ/Q = (Q0 − Q)/Q0 of a wheel load Q (EN 14363),
+  Q0 the static wheel load given as ``reference``, or else the value at the start of
+  the run (the static load only where the run starts in equilibrium on perfect track)
 - ``final``: the value at the last point reached
 """
 
@@ -112,7 +113,8 @@ def evaluate(metric, t: np.ndarray, series: dict) -> float:
     for name in metric.variables:
         x = np.asarray(series[name], dtype=float)
         if metric.kind == "unloading":
-            values.append(f(t[keep], x[keep], x[0]))
+            q0 = x[0] if metric.reference is None else float(metric.reference)
+            values.append(f(t[keep], x[keep], q0))
         else:
             values.append(f(t[keep], x[keep]))
     values = [v for v in values if not np.isnan(v)]

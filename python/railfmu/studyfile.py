@@ -99,6 +99,7 @@ class Metric:
     variables: tuple
     last: float | None = None  # only the last `last` seconds of the run
     after: float | None = None  # only from this time on
+    reference: float | None = None  # the static value of `unloading` (default: at the start)
 
     @staticmethod
     def parse(spec: dict) -> "Metric":
@@ -108,7 +109,7 @@ class Metric:
         variables = spec.get("variables", [spec["variable"]] if "variable" in spec else [])
         if not variables:
             raise StudyError(f"metric {name!r} names no variable (variable = ... or variables = [...])")
-        return Metric(name, kind, tuple(variables), spec.get("last"), spec.get("after"))
+        return Metric(name, kind, tuple(variables), spec.get("last"), spec.get("after"), spec.get("reference"))
 
 
 @dataclass(frozen=True)

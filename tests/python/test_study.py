@@ -148,6 +148,7 @@ def test_metrics_of_a_growing_sine():
     assert m("rms", after=1.0) == pytest.approx(a / math.sqrt(2), rel=1e-3)
     q = 50e3 - 5e3 * np.sin(omega * t) ** 2
     assert evaluate(Metric("m", "unloading", ("q",)), t, {"q": q}) == pytest.approx(0.1, rel=1e-6)
+    assert evaluate(Metric("m", "unloading", ("q",), reference=45e3), t, {"q": q}) == pytest.approx(0.0, abs=1e-9)
 
 
 def test_order_statistic_interval_of_the_median_and_the_9985_quantile():
@@ -275,3 +276,46 @@ def test_a_killed_worker_loses_no_run(profiles_study, serial_table, client, tmp_
     assert comparable(table) == comparable(serial_table)
     # The worker did die (its nanny started another in its place).
     assert pids[0] not in client.run(os.getpid).values()
+
+
+def test_a_rail_vehicle_study_with_its_series(tmp_path):
+    """Any FMU: the RailVehicle, its metrics over several outputs, and the series of
+    each run stored beside the table."""
+    fmu = fmu_dir() / "RailVehicle.fmu"
+    f = tmp_path / "vehicle.toml"
+    wheels = [f"wheelset[{i}].{side}.dQQ" for i in (1, 4) for side in ("left", "right")]
+    f.write_text(f"""
+[study]
+fmu = "{fmu}"
+[start]
+"track.irregularities" = "ERRI-low:seed=3"
+[[axes]]
+name = "speed"
+values = [40.0]
+[run]
+stop_time = 0.3
+step = 0.01
+save_series = true
+[[metrics]]
+name = "dQQ"
+kind = "max"
+variables = {wheels!r}
+after = 0.1
+[[metrics]]
+name = "acc"
+kind = "rms"
+variable = "carbody.acc_y.centre"
+""".replace("'", '"'))
+    s = run_study(f, serial=True, progress=False)
+    assert s["failed"] == 0
+    import pyarrow.parquet as pq
+
+    from railfmu.store import read_table
+
+    (row,) = read_table(f.with_suffix(".results")).to_pylist()
+    series = pq.read_table(f.with_suffix(".results") / "series" / f"{row['case']}.parquet").to_pydict()
+    t = np.array(series["time"])
+    assert len(t) == 31 and t[-1] == pytest.approx(0.3)
+    late = t >= 0.1 - 1e-12
+    assert row["dQQ"] == max(np.max(np.array(series[w])[late]) for w in wheels) > 0
+    assert row["acc"] == pytest.approx(np.sqrt(np.mean(np.square(series["carbody.acc_y.centre"]))), rel=1e-12)
