@@ -122,6 +122,13 @@ step = 0.01
     study = load_study(f)
     cases = study.cases()
     assert len(cases) == 2 * 3 * 2 and len({c.id for c in cases}) == 12
+    # The same study as JSON.
+    import json
+    import tomllib
+
+    j = tmp_path / "s.json"
+    j.write_text(json.dumps(tomllib.loads(f.read_text())))
+    assert [c.values for c in load_study(j).cases()] == [c.values for c in cases]
     assert cases[0].values == {"speed": 20.0, "track.irregularities": "FRA4:seed=0",
                                "wheel.conicity": pytest.approx(np.random.default_rng(7).uniform(0.1, 0.3, 2)[0])}
     # An id depends on the run's own values only: a longer axis keeps the runs done.
