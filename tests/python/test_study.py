@@ -248,7 +248,8 @@ def test_killed_study_restarts_with_only_the_missing_runs(profiles_study, serial
 
 
 def test_two_workers_give_the_serial_table_bit_for_bit(profiles_study, serial_table, client, tmp_path, wheelset_fmu):
-    s = run_study(profiles_study, results=tmp_path, progress=False, client=client)
+    # Through the scheduler's address, as --scheduler tcp://host:8786 does.
+    s = run_study(profiles_study, results=tmp_path, progress=False, scheduler=client.scheduler.address)
     assert s["ran"] == 12
     from railfmu.store import read_table
 
