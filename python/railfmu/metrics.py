@@ -20,6 +20,10 @@ Kinds:
   Q0 the static wheel load given as ``reference``, or else the value at the start of
   the run (the static load only where the run starts in equilibrium on perfect track)
 - ``final``: the value at the last point reached
+- ``last_above``: the value of the series ``along`` at the last peak of |x| above
+  ``threshold``: on a slow ramp-down of the speed from a hunting limit cycle, the
+  speed at which the limit cycle dies out, the nonlinear critical speed (Polach
+  2006, the ramp method); NaN when no peak exceeds it
 """
 
 from __future__ import annotations
@@ -73,6 +77,14 @@ def _growth_rate(t, x):
     return float(np.polyfit(tp, np.log(ap), 1)[0])
 
 
+def last_above(t, x, along, threshold):
+    tp, ap = peaks(t, x)
+    above = np.nonzero(ap > threshold)[0]
+    if not len(above):
+        return float("nan")
+    return float(np.interp(tp[above[-1]], t, along))
+
+
 def _unloading(t, x, q0):
     return float(np.max((q0 - x) / q0))
 
@@ -86,6 +98,7 @@ METRICS = {
     "growth_rate": _growth_rate,
     "unloading": _unloading,
     "final": _final,
+    "last_above": last_above,
 }
 
 # The kinds whose combination over several variables is the smallest, not the largest.
@@ -115,6 +128,9 @@ def evaluate(metric, t: np.ndarray, series: dict) -> float:
         if metric.kind == "unloading":
             q0 = x[0] if metric.reference is None else float(metric.reference)
             values.append(f(t[keep], x[keep], q0))
+        elif metric.kind == "last_above":
+            along = np.asarray(series[metric.along], dtype=float)
+            values.append(f(t[keep], x[keep], along[keep], float(metric.threshold)))
         else:
             values.append(f(t[keep], x[keep]))
     values = [v for v in values if not np.isnan(v)]

@@ -52,7 +52,8 @@ class Simulator:
         self.unzipdir = extract(str(fmu_path), self._tmp)
         self.md = read_model_description(self.unzipdir)
         self.vars = {v.name: v for v in self.md.modelVariables}
-        missing = [n for n in list(start) + list(outputs) if n not in self.vars]
+        ramped = [run.ramp.variable] if run.ramp else []
+        missing = [n for n in list(start) + list(outputs) + ramped if n not in self.vars]
         if missing:
             raise KeyError(f"{pathlib.Path(fmu_path).name} has no variable {missing}")
         self.start, self.run_spec, self.outputs = dict(start), run, list(outputs)
@@ -141,12 +142,18 @@ class Simulator:
             self.slave.exitInitializationMode()
         except FMICallException as e:
             status, reason = _STATUS.get(e.status, "error"), self._reason(f"initialization: {e}")
+        ramp = run.ramp
+        if ramp:
+            v0 = float(values.get(ramp.variable, self.start.get(ramp.variable, self.vars[ramp.variable].start)))
+            vr = [self.vars[ramp.variable].valueReference]
         if status == "ok":
             rows.append(self._sample())
             times.append(run.start_time)
             dll, comp, h = self.slave.dll, self.slave.component, run.step
             for k in range(run.steps):
                 t = run.start_time + k * h
+                if ramp:
+                    self.slave.setReal(vr, [ramp.value(t, v0, run)])
                 rc = dll.fmi2DoStep(comp, t, h, 1)
                 if rc not in (OK, WARNING):
                     status = _STATUS.get(rc, "error")
@@ -164,7 +171,10 @@ class Simulator:
         data = np.array(rows, dtype=float).reshape(len(rows), len(self.outputs))
         names = self._real[0] + self._int[0]
         series = {n: data[:, i] for i, n in enumerate(names)}
-        return {"time": np.array(times), "series": {n: series[n] for n in self.outputs}, "status": status,
+        series = {n: series[n] for n in self.outputs}
+        if ramp:  # the input's value at each communication point
+            series[ramp.variable] = np.array([ramp.value(t, v0, run) for t in times])
+        return {"time": np.array(times), "series": series, "status": status,
                 "reason": reason, "elapsed": time.perf_counter() - t_wall}
 
     def _reason(self, fallback: str) -> str:

@@ -6,6 +6,7 @@ A study names the FMU, the fixed start values, the axes, the run and the metrics
     [start]                       # fixed start values, by FMU variable name
     [[axes]]                      # one per varied start value; the runs are their product
     [run]                         # stop_time, step, outputs, save_series
+    [run.ramp]                    # optional: an input ramped linearly during the run
     [[metrics]]                   # computed per run (railfmu.metrics)
     [analysis.critical_speed]     # optional analyses of the final table
     [analysis.monte_carlo]
@@ -100,6 +101,8 @@ class Metric:
     last: float | None = None  # only the last `last` seconds of the run
     after: float | None = None  # only from this time on
     reference: float | None = None  # the static value of `unloading` (default: at the start)
+    threshold: float | None = None  # of `last_above`
+    along: str | None = None  # of `last_above`: the series whose value it returns
 
     @staticmethod
     def parse(spec: dict) -> "Metric":
@@ -109,7 +112,27 @@ class Metric:
         variables = spec.get("variables", [spec["variable"]] if "variable" in spec else [])
         if not variables:
             raise StudyError(f"metric {name!r} names no variable (variable = ... or variables = [...])")
-        return Metric(name, kind, tuple(variables), spec.get("last"), spec.get("after"), spec.get("reference"))
+        if kind == "last_above" and ("threshold" not in spec or "along" not in spec):
+            raise StudyError(f"metric {name!r}: last_above needs threshold and along")
+        return Metric(name, kind, tuple(variables), spec.get("last"), spec.get("after"), spec.get("reference"),
+                      spec.get("threshold"), spec.get("along"))
+
+
+@dataclass(frozen=True)
+class Ramp:
+    """An input held at its start value for `hold` seconds, then changed linearly to
+    `to` at the stop time (the slow speed ramp-down from a hunting limit cycle). The
+    value set at each communication point is recorded under the variable's name."""
+
+    variable: str
+    to: float
+    hold: float = 0.0
+
+    def value(self, t: float, start: float, run: "Run") -> float:
+        t1 = run.start_time + self.hold
+        if t <= t1:
+            return start
+        return start + (self.to - start) * (t - t1) / (run.stop_time - t1)
 
 
 @dataclass(frozen=True)
@@ -119,16 +142,21 @@ class Run:
     start_time: float = 0.0
     outputs: tuple = ()
     save_series: bool = False
+    ramp: Ramp | None = None
 
     @staticmethod
     def parse(spec: dict) -> "Run":
         try:
+            ramp = spec.get("ramp")
+            ramp = Ramp(ramp["variable"], float(ramp["to"]), float(ramp.get("hold", 0.0))) if ramp else None
             run = Run(float(spec["stop_time"]), float(spec["step"]), float(spec.get("start_time", 0.0)),
-                      tuple(spec.get("outputs", ())), bool(spec.get("save_series", False)))
+                      tuple(spec.get("outputs", ())), bool(spec.get("save_series", False)), ramp)
         except KeyError as e:
-            raise StudyError(f"[run] needs {e.args[0]}") from None
+            raise StudyError(f"[run] or [run.ramp] needs {e.args[0]}") from None
         if not run.step > 0 or not run.stop_time > run.start_time:
             raise StudyError(f"[run] needs step > 0 and stop_time > start_time: {spec}")
+        if ramp and not run.start_time + ramp.hold < run.stop_time:
+            raise StudyError("[run.ramp] hold must end before the stop time")
         return run
 
     @property
@@ -163,7 +191,9 @@ class Study:
         and every metric's variables, in a stable order."""
         names = list(self.run.outputs)
         for m in self.metrics:
-            names += [v for v in m.variables if v not in names]
+            names += [v for v in m.variables + ((m.along,) if m.along else ()) if v not in names]
+        if self.run.ramp:  # recorded by the simulator, not read from the FMU
+            names = [n for n in names if n != self.run.ramp.variable]
         return names
 
     def cases(self) -> list[Case]:
@@ -181,7 +211,8 @@ class Study:
             "fmu_sha256": fmu_digest,
             "start": self.start,
             "run": {"stop_time": self.run.stop_time, "step": self.run.step, "start_time": self.run.start_time,
-                    "outputs": list(self.outputs), "save_series": self.run.save_series},
+                    "outputs": list(self.outputs), "save_series": self.run.save_series,
+                    "ramp": self.run.ramp and self.run.ramp.__dict__},
             "metrics": [m.__dict__ | {"variables": list(m.variables)} for m in self.metrics],
         }
 

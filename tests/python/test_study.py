@@ -327,3 +327,63 @@ variable = "carbody.acc_y.centre"
     late = t >= 0.1 - 1e-12
     assert row["dQQ"] == max(np.max(np.array(series[w])[late]) for w in wheels) > 0
     assert row["acc"] == pytest.approx(np.sqrt(np.mean(np.square(series["carbody.acc_y.centre"]))), rel=1e-12)
+
+
+def test_ramp_down_ends_where_the_grid_finds_the_branch_end(wheelset_fmu, tmp_path):
+    """The two ways of finding the nonlinear critical speed agree: the speed at which
+    a slow ramp-down (1 m/s²) from a limit cycle loses it, and the end of the branch
+    from large disturbances at fixed speeds (S1002, Polach, the demo's suspension).
+    The ramp lags a little behind the fixed-speed decay; 2 % allows for it."""
+    common = f"""
+[study]
+fmu = "{wheelset_fmu}"
+[start]
+"wheel.profile" = "S1002"
+"creep.law" = "polach"
+"primary.kx" = 5e6
+"primary.ky" = 2e6
+"init.y" = 0.006
+"""
+    grid = tmp_path / "grid.toml"
+    grid.write_text(common + """
+[[axes]]
+name = "speed"
+values = [50.0, 55.0, 60.0]
+[run]
+stop_time = 8.0
+step = 0.01
+[[metrics]]
+name = "amplitude"
+kind = "amplitude"
+variable = "wheelset[1].y"
+last = 2.0
+[analysis.critical_speed]
+amplitude = "amplitude"
+threshold = 0.1e-3
+""")
+    ramp = tmp_path / "ramp.toml"
+    ramp.write_text(common + """
+[[axes]]
+name = "speed"
+values = [70.0]
+[run]
+stop_time = 27.0
+step = 0.01
+[run.ramp]
+variable = "speed"
+to = 45.0
+hold = 2.0
+[[metrics]]
+name = "v_end"
+kind = "last_above"
+variable = "wheelset[1].y"
+along = "speed"
+threshold = 0.1e-3
+""")
+    (res,) = run_study(grid, serial=True, progress=False)["critical_speed"]
+    assert (res["v_nonlinear_lo"], res["v_nonlinear"]) == (55.0, 60.0)
+    run_study(ramp, serial=True, progress=False)
+    from railfmu.store import read_table
+
+    (row,) = read_table(ramp.with_suffix(".results")).to_pylist()
+    assert 0.98 * res["v_nonlinear_lo"] < row["v_end"] < res["v_nonlinear"]
