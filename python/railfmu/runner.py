@@ -16,6 +16,8 @@ next start. None of these stops the study.
 
 from __future__ import annotations
 
+import hashlib
+import json
 import os
 import socket
 import sys
@@ -72,8 +74,12 @@ class StudyPlugin(WorkerPlugin):
             self.sim.close()
 
 
-def plugin_name(fmu_digest: str) -> str:
-    return f"railfmu-{fmu_digest[:12]}"
+def plugin_name(fingerprint: dict) -> str:
+    """The plugin's name and the prefix of the task keys: from the study's
+    fingerprint, so that two studies on one cluster (another FMU, other start values,
+    run or metrics) never share a plugin or a cached result."""
+    text = json.dumps(fingerprint, sort_keys=True)
+    return f"railfmu-{hashlib.sha256(text.encode()).hexdigest()[:16]}"
 
 
 def _run_on_worker(plugin_name, case, save_series):
@@ -113,8 +119,8 @@ def execute(study, scheduler: str | None = None, workers: int | None = None, ser
     time of the runs (cluster start-up excluded)."""
     if not study.fmu.is_file():
         raise FileNotFoundError(f"{study.fmu}: no such FMU (build it with `cargo xtask fmu`)")
-    digest = file_digest(study.fmu)
-    store = Store(study.results, study.fingerprint(digest))
+    fingerprint = study.fingerprint(file_digest(study.fmu))
+    store = Store(study.results, fingerprint)
     cases = study.cases()
     done = store.done()
     todo = [c for c in cases if c.id not in done]
@@ -144,7 +150,7 @@ def execute(study, scheduler: str | None = None, workers: int | None = None, ser
             from distributed import as_completed
             from distributed.scheduler import KilledWorker
 
-            name = plugin_name(digest)
+            name = plugin_name(fingerprint)
             plugin = StudyPlugin(name, study.fmu.read_bytes(), study.start, study.run, study.outputs, study.metrics)
             client.register_plugin(plugin, name=name)
             t0 = time.perf_counter()

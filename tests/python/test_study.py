@@ -257,7 +257,7 @@ def test_two_workers_give_the_serial_table_bit_for_bit(profiles_study, serial_ta
     assert comparable(table) == comparable(serial_table)
     assert len(set(table.column("worker").to_pylist())) == 2
     # Each worker instantiated its FMU once and reset it for every further run.
-    name = plugin_name(file_digest(wheelset_fmu))
+    name = plugin_name(load_study(profiles_study).fingerprint(file_digest(wheelset_fmu)))
     counts = client.run(lambda dask_worker: dask_worker.plugins[name].sim.instantiations)
     assert sorted(counts.values()) == [1, 1]
 
