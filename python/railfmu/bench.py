@@ -13,7 +13,10 @@ per run.
   where S1002's builds its contact table), on 1 worker.
 
 The machine's load average is reported with the figures: on a shared machine the
-scaling can only be as good as the cores that are free.
+scaling can only be as good as the cores that are free. The workers' utilisation,
+the runs' time in the simulator over workers × wall time, tells the tool's own
+share: a utilisation u at 2 workers gives 2u times one worker's throughput on two
+free cores.
 """
 
 from __future__ import annotations
@@ -59,7 +62,7 @@ def bench(fmu, runs: int = 40, out="target/bench/study") -> dict:
     out = pathlib.Path(out)
     load = os.getloadavg()
     t1, busy1 = _timed(_study(fmu, runs, out / "one"), 1)
-    t2, _ = _timed(_study(fmu, runs, out / "two"), 2)
+    t2, busy2 = _timed(_study(fmu, runs, out / "two"), 2)
     step = STUDY["run"]["step"]
     t0, busy0 = _timed(_study(fmu, runs, out / "overhead", stop_time=step), 1)
     return {
@@ -69,7 +72,8 @@ def bench(fmu, runs: int = 40, out="target/bench/study") -> dict:
         "wall_1_worker_s": round(t1, 3),
         "wall_2_workers_s": round(t2, 3),
         "speedup": round(t1 / t2, 3),
-        "simulation_per_run_s": round(busy1 / runs, 4),
+        "simulation_per_run_s (1 worker, 2 workers)": [round(busy1 / runs, 4), round(busy2 / runs, 4)],
+        "utilisation (1 worker, 2 workers)": [round(busy1 / t1, 3), round(busy2 / (2 * t2), 3)],
         "overhead_per_run_ms (scaling study, wall - simulation, 1 worker)": round(1e3 * (t1 - busy1) / runs, 2),
         "wall_per_run_ms (1-step conical runs, 1 worker)": round(1e3 * t0 / runs, 2),
         "simulation_per_run_ms (1-step conical runs)": round(1e3 * busy0 / runs, 2),
