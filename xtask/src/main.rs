@@ -4,9 +4,11 @@
 //! - `model-description`: regenerate the committed `modelDescription/*.xml`
 //! - `demo`: build the FMUs and run the demo scenarios through fmpy (`target/demo/`):
 //!   wheelset hunting and curving, a pantograph under the EN 50318:2002 catenary, the
-//!   Manchester vehicle in a curve, hunting and its nonlinear critical speed
+//!   Manchester vehicle in a curve, hunting and its nonlinear critical speed, and the
+//!   critical-speed study of the Wheelset on S1002/UIC60 (python -m railfmu study)
 //! - `test`: cargo tests, FMU build, and the pytest suite through fmpy
-//! - `bench`: build the FMUs and run the benchmarks (FMU stepping, track preprocessing)
+//! - `bench`: build the FMUs and run the benchmarks (FMU stepping, track preprocessing,
+//!   ..., the study tool's scaling over Dask workers and its overhead per run)
 
 use std::path::{Path, PathBuf};
 use std::process::{Command, ExitCode};
@@ -41,8 +43,32 @@ fn fmu() -> Result<(), String> {
 }
 
 /// The Python virtual environment, made from the pinned requirements when missing or
-/// when the requirements changed since it was made.
+/// when the requirements changed since it was made, with the study package
+/// `python/railfmu` on its path.
 fn venv() -> Result<PathBuf, String> {
+    let python = requirements()?;
+    link_package(&python)?;
+    Ok(python)
+}
+
+/// The package is put on the environment's path by a `.pth` file naming this
+/// checkout's `python/` folder (what `pip install -e` does, without a build backend
+/// to fetch): edits take effect at once, and a moved checkout re-links on the next run.
+fn link_package(python: &Path) -> Result<(), String> {
+    let out = Command::new(python)
+        .args(["-c", "import sysconfig; print(sysconfig.get_paths()['purelib'])"])
+        .output()
+        .map_err(|e| format!("cannot run {}: {e}", python.display()))?;
+    let site = PathBuf::from(String::from_utf8_lossy(&out.stdout).trim());
+    let line = format!("{}\n", root().join("python").display());
+    let pth = site.join("railfmu-source.pth");
+    if std::fs::read_to_string(&pth).ok().as_deref() != Some(line.as_str()) {
+        std::fs::write(&pth, line).map_err(|e| format!("{}: {e}", pth.display()))?;
+    }
+    Ok(())
+}
+
+fn requirements() -> Result<PathBuf, String> {
     let dir = root().join(".venv");
     let python = dir.join("bin/python");
     let requirements = root().join("requirements.txt");
@@ -73,6 +99,17 @@ fn main() -> ExitCode {
                     let fmu = target().join(format!("fmu/{model}.fmu"));
                     run(Command::new(&py).arg(script).arg("--fmu").arg(fmu).arg("--out").arg(target().join("demo")))
                 })
+                .and_then(|_| {
+                    // The critical-speed study of the Wheelset on S1002/UIC60 with Polach
+                    // creep, on a local Dask cluster: target/demo/study/bifurcation.png. A
+                    // demo starts afresh (a stored study of an older FMU is refused).
+                    let _ = std::fs::remove_dir_all(target().join("demo/study"));
+                    run(Command::new(&py)
+                        .args(["-m", "railfmu", "study", "examples/studies/wheelset_s1002_critical_speed.toml", "--fmu"])
+                        .arg(target().join("fmu/Wheelset.fmu"))
+                        .arg("--results")
+                        .arg(target().join("demo/study")))
+                })
         }),
         Some("test") => run(cargo().args(["test", "--workspace"]))
             .and_then(|_| fmu())
@@ -84,7 +121,12 @@ fn main() -> ExitCode {
             .and_then(|_| run(cargo().args(["bench", "--bench", "contact"])))
             .and_then(|_| run(cargo().args(["bench", "--bench", "creep"])))
             .and_then(|_| run(cargo().args(["bench", "--bench", "catenary"])))
-            .and_then(|_| run(cargo().args(["bench", "--bench", "vehicle"]))),
+            .and_then(|_| run(cargo().args(["bench", "--bench", "vehicle"])))
+            .and_then(|_| venv())
+            .and_then(|py| {
+                // The study tool: 1 and 2 Dask workers on a 40-run study, the overhead per run.
+                run(Command::new(py).args(["-m", "railfmu", "bench", "--fmu"]).arg(target().join("fmu/Wheelset.fmu")).arg("--out").arg(target().join("bench/study")))
+            }),
         _ => Err("usage: cargo xtask fmu | model-description | demo | test [pytest args] | bench".into()),
     };
     match result {
