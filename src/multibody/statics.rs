@@ -148,11 +148,17 @@ pub fn curving_start(vehicle: &mut Vehicle, station: f64, inputs: &Inputs, steps
     Ok(x)
 }
 
-/// Runs `f` with the vehicle on tangent track (its own track restored afterwards).
+/// Runs `f` with the vehicle on ideal tangent track, its irregularities set aside (its
+/// own track and irregularities restored afterwards): the design state that the
+/// suspensions' preloads and the static wheel loads refer to.
 pub fn on_tangent<T>(vehicle: &mut Vehicle, f: impl FnOnce(&mut Vehicle) -> T) -> T {
     let track = std::mem::replace(&mut vehicle.track, Track::Uniform(TrackLocal::uniform(0.0, 0.0, 1.5)));
+    let irregularities: Vec<_> = vehicle.wheelsets.iter_mut().map(|w| w.irregularities.take()).collect();
     let out = f(vehicle);
     vehicle.track = track;
+    for (w, irr) in vehicle.wheelsets.iter_mut().zip(irregularities) {
+        w.irregularities = irr;
+    }
     out
 }
 
