@@ -779,7 +779,9 @@ impl Model for RailVehicle {
         let Some(d) = self.derived.as_ref() else { return };
         let inputs = self.inputs(values, d, &self.x);
         match &self.last {
-            Some((i, _, e)) if *i == inputs => write_outputs(&self.refs, d, e, &inputs, &self.yq_means, values),
+            // The step's evaluation, when it is of this state and these inputs: the
+            // outputs stay a function of them (no input seems to feed through).
+            Some((i, at, e)) if *i == inputs && *at == self.x => write_outputs(&self.refs, d, e, &inputs, &self.yq_means, values),
             _ => {
                 if let Ok(e) = d.evaluate(&self.x, &inputs) {
                     write_outputs(&self.refs, d, &e, &inputs, &self.yq_means, values);

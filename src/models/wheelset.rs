@@ -141,9 +141,20 @@ const LEFT_CONTACT: [V; 6] = [V::LeftAngle, V::LeftPenetration, V::LeftA, V::Lef
 const RIGHT_CONTACT: [V; 6] =
     [V::RightAngle, V::RightPenetration, V::RightA, V::RightB, V::RightPoints, V::RightFlangeN];
 
+/// The inputs that the contact forces depend on at a given state: the speed (the
+/// creepages) and the alignment (the position relative to the rails). The traction
+/// torque enters only the spin acceleration, so that it reaches the forces through
+/// the state: it is no direct feedthrough (FMI 2.0 §2.2.8), and the forces of the
+/// step stay the outputs whatever torque is set after it.
+const FORCE_INPUTS: [V; 2] = [V::Speed, V::Alignment];
+
+fn same_forces(a: &Inputs, b: &Inputs) -> bool {
+    a.speed == b.speed && a.alignment == b.alignment
+}
+
 fn contact_variables(side: &'static str, vr: &[V; 6]) -> Vec<Variable> {
     let name = |s: &str| format!("wheelset[1].{side}.{s}");
-    let deps = [V::Speed, V::Alignment];
+    let deps = FORCE_INPUTS;
     let out = |v: V, n: &'static str, q: Q, d: &'static str| Variable::real(v, name(n), 0.0).output().quantity(q).describe(d).depends_on(&deps);
     vec![
         out(vr[0], "contact_angle", Q::Angle, "Contact angle of the main contact point in the track's cross-section, positive when the normal force on the wheel points towards the track centre"),
@@ -157,7 +168,7 @@ fn contact_variables(side: &'static str, vr: &[V; 6]) -> Vec<Variable> {
 
 fn wheel_variables(side: &'static str, vr: &[V; 9]) -> Vec<Variable> {
     let name = |s: &str| format!("wheelset[1].{side}.{s}");
-    let deps = [V::Speed, V::Alignment];
+    let deps = FORCE_INPUTS;
     let out = |v: V, n: &'static str, q: Q, d: &'static str| Variable::real(v, name(n), 0.0).output().quantity(q).describe(d).depends_on(&deps);
     vec![
         out(vr[0], "N", Q::Force, "Normal force of the rail on the wheel"),
@@ -221,8 +232,8 @@ fn variables() -> Vec<Variable> {
     ];
     vars.extend(wheel_variables("left", &LEFT));
     vars.extend(wheel_variables("right", &RIGHT));
-    vars.push(Variable::real(SumY, "wheelset[1].sumY", 0.0).output().quantity(Q::Force).describe("Sum of the lateral rail forces on the wheelset (opposite of the track-shifting force)").depends_on(&[Speed, Alignment]));
-    vars.push(Variable::real(TractionForce, "wheelset[1].traction_force", 0.0).output().quantity(Q::Force).describe("Sum of the longitudinal creep forces: the tractive effort passed to the frame").depends_on(&[Speed, Alignment]));
+    vars.push(Variable::real(SumY, "wheelset[1].sumY", 0.0).output().quantity(Q::Force).describe("Sum of the lateral rail forces on the wheelset (opposite of the track-shifting force)").depends_on(&FORCE_INPUTS));
+    vars.push(Variable::real(TractionForce, "wheelset[1].traction_force", 0.0).output().quantity(Q::Force).describe("Sum of the longitudinal creep forces: the tractive effort passed to the frame").depends_on(&FORCE_INPUTS));
     vars.push(state_out(Distance, "distance", Q::Length, "Distance travelled along the track").initially_depends_on::<V>(&[]));
     vars.push(
         Variable::real(CantDeficiency, "track.cant_deficiency", 0.0)
@@ -787,7 +798,7 @@ impl Model for Wheelset {
         values.set_real(V::PosZ, centre.z);
         let inputs = Self::inputs(values);
         let forces = match self.forces {
-            Some((i, f)) if i == inputs => Some(f),
+            Some((i, f)) if same_forces(&i, &inputs) => Some(f),
             _ => ws::Wheelset::new(params, inputs).evaluate(x).map(|(_, f)| f),
         };
         if let Some(f) = forces {
