@@ -28,6 +28,34 @@ impl Factory {
 
 type Handle = Box<dyn Component>;
 
+thread_local! {
+    /// How many FMI calls this thread is inside (a host may call one FMU from the
+    /// logger callback of another).
+    static IN_FMU_CALL: std::cell::Cell<u32> = const { std::cell::Cell::new(0) };
+}
+
+/// Runs `f` catching a panic, without the panic's message on the host's stderr: it
+/// reaches the host through the FMI logger only (see `with`). The panic hook is
+/// process-wide, so it is set once and stays silent only for panics on a thread
+/// that is inside an FMI call; any other panic goes to the hook it replaced (the
+/// host's, if it is a Rust program). It holds no state of its own: instances and
+/// threads share nothing through it.
+pub fn guarded<R>(f: impl FnOnce() -> R) -> std::thread::Result<R> {
+    static HOOK: std::sync::Once = std::sync::Once::new();
+    HOOK.call_once(|| {
+        let previous = std::panic::take_hook();
+        std::panic::set_hook(Box::new(move |info| {
+            if IN_FMU_CALL.with(|d| d.get()) == 0 {
+                previous(info);
+            }
+        }));
+    });
+    IN_FMU_CALL.with(|d| d.set(d.get() + 1));
+    let r = catch_unwind(AssertUnwindSafe(f));
+    IN_FMU_CALL.with(|d| d.set(d.get() - 1));
+    r
+}
+
 fn panic_message(p: &(dyn std::any::Any + Send)) -> String {
     if let Some(s) = p.downcast_ref::<&str>() {
         s.to_string()
@@ -51,11 +79,11 @@ where
     let handle: &mut Handle = &mut *(c as *mut Handle);
     let inst: &mut dyn Component = handle.as_mut();
     inst.logger().trace(|| function.to_string());
-    let result = catch_unwind(AssertUnwindSafe(|| f(&mut *inst)));
+    let result = guarded(|| f(&mut *inst));
     match result {
         Ok(Ok(status)) => status as c_int,
         Ok(Err((status, msg))) => {
-            let _ = catch_unwind(AssertUnwindSafe(|| inst.logger().status(status, &format!("{function}: {msg}"))));
+            let _ = guarded(|| inst.logger().status(status, &format!("{function}: {msg}")));
             if status >= Status::Error {
                 inst.enter_error();
             }
@@ -64,9 +92,7 @@ where
         Err(p) => {
             let msg = panic_message(p.as_ref());
             inst.enter_error();
-            let _ = catch_unwind(AssertUnwindSafe(|| {
-                inst.logger().status(Status::Error, &format!("{function}: internal error: {msg}"))
-            }));
+            let _ = guarded(|| inst.logger().status(Status::Error, &format!("{function}: internal error: {msg}")));
             Status::Error as c_int
         }
     }
@@ -126,7 +152,7 @@ pub unsafe fn instantiate(
     _visible: Fmi2Boolean,
     logging_on: Fmi2Boolean,
 ) -> Fmi2Component {
-    let r = catch_unwind(AssertUnwindSafe(|| {
+    let r = guarded(|| {
         if functions.is_null() {
             return std::ptr::null_mut();
         }
@@ -174,7 +200,7 @@ pub unsafe fn instantiate(
         logger.event(&format!("instantiated {} ({})", info.identifier, g));
         let handle: Handle = (factory.create)(info, g, name, logger, ctx);
         Box::into_raw(Box::new(handle)) as Fmi2Component
-    }));
+    });
     r.unwrap_or(std::ptr::null_mut())
 }
 
@@ -184,9 +210,7 @@ pub unsafe fn free_instance(c: Fmi2Component) {
     if c.is_null() {
         return;
     }
-    let _ = catch_unwind(AssertUnwindSafe(|| {
-        drop(Box::from_raw(c as *mut Handle));
-    }));
+    let _ = guarded(|| drop(Box::from_raw(c as *mut Handle)));
 }
 
 /// # Safety

@@ -113,6 +113,10 @@ struct Core<M: Model> {
     time: f64,
     last_successful_time: f64,
     terminated: bool,
+    /// Why the last step was discarded: repeated in the error of every call that the
+    /// Step Failed state then refuses, since the Discard itself is logged under
+    /// `logStatusDiscard`, which is off by default. Not serialized.
+    discard: Option<String>,
     outputs_valid: bool,
     ctx: Context,
 }
@@ -172,6 +176,7 @@ impl<M: Model> Instance<M> {
                 time: ctx.start_time,
                 last_successful_time: ctx.start_time,
                 terminated: false,
+                discard: None,
                 outputs_valid: false,
                 ctx,
             },
@@ -261,14 +266,25 @@ impl<M: Model> Instance<M> {
                 Value::Boolean(_) => Value::Boolean(r.bool()?),
                 Value::String(_) => Value::String(r.string()?),
             };
+            // A restored value passes the checks of fmi2Set*: a crafted state must not
+            // bring in what fmi2SetReal refuses (NaN, out of range).
+            if matches!(var.causality, Causality::Parameter | Causality::Input) {
+                var.check(&v).map_err(|e| format!("FMU state: {e}"))?;
+            }
             values.put(i as u32, v);
+        }
+        if !(time.is_finite() && last_successful_time.is_finite() && ctx.start_time.is_finite()) {
+            return Err("FMU state: its time is not finite".into());
+        }
+        if ctx.tolerance.is_some_and(|t| !(t > 0.0 && t < 1.0)) || ctx.stop_time.is_some_and(|s| !(s >= ctx.start_time)) {
+            return Err("FMU state: its tolerance or stop time is not valid".into());
         }
         let mut model = M::new();
         let mut mr = StateReader::new(r.bytes()?);
         model.read_state(&mut mr, &ctx, &values)?;
         mr.finish()?;
         r.finish()?;
-        Ok(Core { state, model, values, time, last_successful_time, terminated, outputs_valid: false, ctx })
+        Ok(Core { state, model, values, time, last_successful_time, terminated, discard: None, outputs_valid: false, ctx })
     }
 }
 
@@ -292,10 +308,18 @@ impl<M: Model> Component for Instance<M> {
             return Err(err(format!("{}: model {} declares canGetAndSetFMUstate = false", call.name(), self.info.identifier)));
         }
         if call.allowed(self.core.state) {
-            Ok(())
-        } else {
-            Err(err(format!("{} is not allowed in state {}", call.name(), self.core.state.name())))
+            return Ok(());
         }
+        let mut msg = format!("{} is not allowed in state {}", call.name(), self.core.state.name());
+        if let (S::StepFailed | S::Terminated, Some(why)) = (self.core.state, &self.core.discard) {
+            msg += &format!(": the {why}");
+            msg += if self.core.terminated {
+                "; the model cannot continue (fmi2Terminated is true)"
+            } else {
+                "; restore an FMU state from before the step, or reset, to continue"
+            };
+        }
+        Err(err(msg))
     }
 
     fn setup_experiment(&mut self, tolerance: Option<f64>, start: f64, stop: Option<f64>) -> Result<(), Fail> {
@@ -354,6 +378,7 @@ impl<M: Model> Component for Instance<M> {
             time: 0.0,
             last_successful_time: 0.0,
             terminated: false,
+            discard: None,
             outputs_valid: false,
             ctx,
         };
@@ -440,7 +465,9 @@ impl<M: Model> Component for Instance<M> {
                 c.terminated = terminal;
                 c.outputs_valid = false;
                 c.state = S::StepFailed;
-                Err((Status::Discard, format!("step from t = {t} s discarded at t = {reached} s: {reason}")))
+                let why = format!("step from t = {t} s was discarded at t = {reached} s: {reason}");
+                c.discard = Some(why.clone());
+                Err((Status::Discard, why))
             }
         }
     }

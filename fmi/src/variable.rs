@@ -194,6 +194,13 @@ impl Variable {
                 value.type_name()
             ));
         }
+        if let Value::Integer(i) = value {
+            let x = *i as f64;
+            if self.min.is_some_and(|m| x < m) || self.max.is_some_and(|m| x > m) {
+                let bound = |b: Option<f64>| b.map_or("-".to_string(), |b| b.to_string());
+                return Err(format!("'{}' = {} lies outside its range [{}, {}]", self.name, i, bound(self.min), bound(self.max)));
+            }
+        }
         if let Value::Real(x) = value {
             let unit = self.quantity.map(|q| q.unit().name).unwrap_or("");
             if !x.is_finite() {

@@ -310,6 +310,24 @@ def test_discard_when_lateral_limit_exceeded(make_wheelset):
     assert np.isfinite(w.get1("wheelset[1].y"))
 
 
+def test_reason_of_a_discard_reaches_a_user_without_debug_logging(make_wheelset):
+    """With loggingOn = false only errors are logged: the Discard's reason is not, so
+    the error of the next call that Step Failed refuses must repeat it."""
+    w = make_wheelset("quiet")
+    assert w.instantiate(logging_on=False) is not None
+    w.init({"speed": 100.0, "init.y": 0.002, "limit.y": 0.005, "primary.kx": 0.0, "primary.ky": 0.0})
+    t, h = 0.0, 0.01
+    while w.do_step(h, t) == FMI_OK:
+        t += h
+        assert t < 10.0, "the hunting wheelset never reached limit.y"
+    assert not any(r.status == FMI_DISCARD for r in w.log()), "the Discard was logged with logging off"
+    assert w.fmu.getBooleanStatus(fmi2Terminated) is True, "a flange climb ends the run"
+    assert w.dll.fmi2DoStep(w.fmu.component, w.fmu.getRealStatus(fmi2LastSuccessfulTime), h, 1) == FMI_ERROR
+    errors = [r.message for r in w.log() if r.status == FMI_ERROR]
+    assert errors and re.search(r"not allowed in state Step Failed: the step from t = .* discarded at t = .*limit\.y.*"
+                                r"cannot continue", errors[-1]), log_text(w.log())
+
+
 # ---------------------------------------------------------------------------
 # Error cases, each in its own process
 # ---------------------------------------------------------------------------
