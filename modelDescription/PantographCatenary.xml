@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="PantographCatenary" guid="{ab15619e-b813-e1c3-5628-5c1f801d3f25}" description="Pantograph running under an overhead contact line: ANCF contact and messenger wires with droppers, lumped-mass pantograph, penalty or constraint contact, EN 50318 contact-force statistics" author="railfmu" version="0.1.0" generationTool="railfmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="PantographCatenary" guid="{08e245b3-2be3-c2ab-e794-1201c9eb72b9}" description="Pantograph running under an overhead contact line: ANCF contact and messenger wires with droppers, lumped-mass pantograph, penalty or constraint contact, EN 50318 contact-force statistics" author="railfmu" version="0.1.0" generationTool="railfmu 0.1.0" generationDateAndTime="2026-12-22T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="PantographCatenary" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -19,6 +19,9 @@
     <Unit name="N.s/m">
       <BaseUnit kg="1" s="-1"/>
       <DisplayUnit name="kN.s/m" factor="0.001"/>
+    </Unit>
+    <Unit name="N.s2/m2">
+      <BaseUnit kg="1" m="-1"/>
     </Unit>
     <Unit name="N/m">
       <BaseUnit kg="1" s="-2"/>
@@ -68,6 +71,9 @@
     <SimpleType name="Time">
       <Real quantity="Time" unit="s"/>
     </SimpleType>
+    <SimpleType name="AerodynamicCoefficient">
+      <Real quantity="AerodynamicCoefficient" unit="N.s2/m2"/>
+    </SimpleType>
     <SimpleType name="Ratio">
       <Real quantity="Ratio" unit="1"/>
     </SimpleType>
@@ -109,11 +115,11 @@
     </ScalarVariable>
     <!-- index 5 -->
     <ScalarVariable name="catenary.spans" valueReference="4" description="Number of spans (-1: the line&apos;s; 10 in both presets); other counts repeat the line&apos;s spans and supports" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="-1"/>
+      <Integer min="-1" max="200" start="-1"/>
     </ScalarVariable>
     <!-- index 6 -->
     <ScalarVariable name="catenary.span_length" valueReference="5" description="Length of every span (-1: the line&apos;s; 60 m / 55 m)" causality="parameter" variability="fixed" initial="exact">
-      <Real declaredType="Length" unit="m" displayUnit="mm" min="-1" start="-1"/>
+      <Real declaredType="Length" unit="m" displayUnit="mm" min="-1" max="500" start="-1"/>
     </ScalarVariable>
     <!-- index 7 -->
     <ScalarVariable name="contact_wire.mass_per_length" valueReference="6" description="Contact wire mass per length (-1: the line&apos;s; 1.35 kg/m)" causality="parameter" variability="fixed" initial="exact">
@@ -204,20 +210,20 @@
       <Real declaredType="Time" unit="s" min="-1" start="-1"/>
     </ScalarVariable>
     <!-- index 29 -->
-    <ScalarVariable name="catenary.element_length" valueReference="28" description="Largest finite-element length (-1: the line&apos;s; 1 m)" causality="parameter" variability="fixed" initial="exact">
-      <Real declaredType="Length" unit="m" displayUnit="mm" min="-1" start="-1"/>
+    <ScalarVariable name="catenary.element_length" valueReference="28" description="Largest finite-element length (-1: the line&apos;s; 1 m); the line may have at most 50 000 nodes per wire" causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="Length" unit="m" displayUnit="mm" min="-1" max="500" start="-1"/>
     </ScalarVariable>
     <!-- index 30 -->
     <ScalarVariable name="stats.first_span" valueReference="29" description="First evaluated span, 1-based (-1: the line&apos;s; 5)" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="-1"/>
+      <Integer min="-1" max="200" start="-1"/>
     </ScalarVariable>
     <!-- index 31 -->
     <ScalarVariable name="stats.last_span" valueReference="30" description="Last evaluated span, 1-based (-1: the line&apos;s; 6)" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="-1"/>
+      <Integer min="-1" max="200" start="-1"/>
     </ScalarVariable>
     <!-- index 32 -->
     <ScalarVariable name="pantograph.masses" valueReference="31" description="Number of pantograph masses, 1 to 3 (-1: the pantograph&apos;s; more through pantograph.file)" causality="parameter" variability="fixed" initial="exact">
-      <Integer start="-1"/>
+      <Integer min="-1" max="3" start="-1"/>
     </ScalarVariable>
     <!-- index 33 -->
     <ScalarVariable name="pantograph.m1" valueReference="32" description="Pan-head mass (-1: the pantograph&apos;s)" causality="parameter" variability="fixed" initial="exact">
@@ -260,8 +266,8 @@
       <Real declaredType="Force" unit="N" displayUnit="kN" min="-1" start="-1"/>
     </ScalarVariable>
     <!-- index 43 -->
-    <ScalarVariable name="pantograph.aero_coefficient" valueReference="42" description="Aerodynamic uplift c V^2 on the lowest frame, in N.s2/m2 (negative: the pantograph&apos;s; 0 / 0.012571)" causality="parameter" variability="fixed" initial="exact">
-      <Real start="-1"/>
+    <ScalarVariable name="pantograph.aero_coefficient" valueReference="42" description="Aerodynamic uplift c V^2 on the lowest frame (negative: the pantograph&apos;s; 0 / 0.012571)" causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="AerodynamicCoefficient" unit="N.s2/m2" max="1" start="-1"/>
     </ScalarVariable>
     <!-- index 44 -->
     <ScalarVariable name="contact.stiffness" valueReference="43" description="Penalty stiffness of the elastic contact formulation (EN 50318: 50 kN/m)" causality="parameter" variability="fixed" initial="exact">

@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Wheelset" guid="{875ffec9-11e0-be44-3017-c0b8b3eb723d}" description="Single railway wheelset on track with a primary suspension to a frame running at the prescribed speed: hunting, stability and curving (conical wheels, knife-edge rails, Kalker creep)" author="railfmu" version="0.1.0" generationTool="railfmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Wheelset" guid="{890fc85c-317a-3b73-c6cd-fec8b9cad4f8}" description="Single railway wheelset on track with a primary suspension to a frame running at the prescribed speed: hunting, stability and curving (conical wheels, knife-edge rails, Kalker creep)" author="railfmu" version="0.1.0" generationTool="railfmu 0.1.0" generationDateAndTime="2026-12-22T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Wheelset" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -8,6 +8,7 @@
     </Unit>
     <Unit name="1/m">
       <BaseUnit m="-1"/>
+      <DisplayUnit name="1/km" factor="1000"/>
     </Unit>
     <Unit name="N">
       <BaseUnit kg="1" m="1" s="-2"/>
@@ -108,6 +109,9 @@
     <SimpleType name="SpinCreepage">
       <Real quantity="SpinCreepage" unit="1/m"/>
     </SimpleType>
+    <SimpleType name="Curvature">
+      <Real quantity="Curvature" unit="1/m"/>
+    </SimpleType>
     <SimpleType name="Ratio">
       <Real quantity="Ratio" unit="1"/>
     </SimpleType>
@@ -128,7 +132,7 @@
     </ScalarVariable>
     <!-- index 2 -->
     <ScalarVariable name="traction_torque" valueReference="1" description="Traction (positive) or braking torque on the axle" causality="input" variability="continuous">
-      <Real declaredType="Torque" unit="N.m" displayUnit="kN.m" start="0"/>
+      <Real declaredType="Torque" unit="N.m" displayUnit="kN.m" min="-1000000" max="1000000" start="0"/>
     </ScalarVariable>
     <!-- index 3 -->
     <ScalarVariable name="track.irregularity.lateral" valueReference="2" description="Lateral alignment of the track under the wheelset, positive to the left (added to that of track.irregularities)" causality="input" variability="continuous">
@@ -148,39 +152,39 @@
     </ScalarVariable>
     <!-- index 7 -->
     <ScalarVariable name="wheelset.mass" valueReference="6" description="Wheelset mass" causality="parameter" variability="fixed" initial="exact">
-      <Real declaredType="Mass" unit="kg" min="1" start="1813"/>
+      <Real declaredType="Mass" unit="kg" min="1" max="100000" start="1813"/>
     </ScalarVariable>
     <!-- index 8 -->
     <ScalarVariable name="wheelset.Ixx" valueReference="7" description="Roll moment of inertia" causality="parameter" variability="fixed" initial="exact">
-      <Real declaredType="MomentOfInertia" unit="kg.m2" min="0.001" start="1120"/>
+      <Real declaredType="MomentOfInertia" unit="kg.m2" min="0.001" max="100000" start="1120"/>
     </ScalarVariable>
     <!-- index 9 -->
     <ScalarVariable name="wheelset.Iyy" valueReference="8" description="Spin (axle) moment of inertia" causality="parameter" variability="fixed" initial="exact">
-      <Real declaredType="MomentOfInertia" unit="kg.m2" min="0.001" start="112"/>
+      <Real declaredType="MomentOfInertia" unit="kg.m2" min="0.001" max="100000" start="112"/>
     </ScalarVariable>
     <!-- index 10 -->
     <ScalarVariable name="wheelset.Izz" valueReference="9" description="Yaw moment of inertia" causality="parameter" variability="fixed" initial="exact">
-      <Real declaredType="MomentOfInertia" unit="kg.m2" min="0.001" start="1120"/>
+      <Real declaredType="MomentOfInertia" unit="kg.m2" min="0.001" max="100000" start="1120"/>
     </ScalarVariable>
     <!-- index 11 -->
     <ScalarVariable name="wheelset.load" valueReference="10" description="Weight of the frame&apos;s share carried by the axle, without the wheelset (Manchester vehicle 1: a quarter carbody and half a bogie frame); in curves its gravity and centrifugal force act on the axle" causality="parameter" variability="fixed" initial="exact">
-      <Real declaredType="Force" unit="N" displayUnit="kN" min="0" start="91307"/>
+      <Real declaredType="Force" unit="N" displayUnit="kN" min="0" max="1000000" start="91307"/>
     </ScalarVariable>
     <!-- index 12 -->
     <ScalarVariable name="primary.kx" valueReference="11" description="Longitudinal primary stiffness per axlebox" causality="parameter" variability="fixed" initial="exact">
-      <Real declaredType="TranslationalStiffness" unit="N/m" displayUnit="kN/mm" min="0" start="31391000"/>
+      <Real declaredType="TranslationalStiffness" unit="N/m" displayUnit="kN/mm" min="0" max="10000000000" start="31391000"/>
     </ScalarVariable>
     <!-- index 13 -->
     <ScalarVariable name="primary.ky" valueReference="12" description="Lateral primary stiffness per axlebox" causality="parameter" variability="fixed" initial="exact">
-      <Real declaredType="TranslationalStiffness" unit="N/m" displayUnit="kN/mm" min="0" start="3884000"/>
+      <Real declaredType="TranslationalStiffness" unit="N/m" displayUnit="kN/mm" min="0" max="10000000000" start="3884000"/>
     </ScalarVariable>
     <!-- index 14 -->
     <ScalarVariable name="primary.cx" valueReference="13" description="Longitudinal primary damping per axlebox" causality="parameter" variability="fixed" initial="exact">
-      <Real declaredType="TranslationalDamping" unit="N.s/m" displayUnit="kN.s/m" min="0" start="15000"/>
+      <Real declaredType="TranslationalDamping" unit="N.s/m" displayUnit="kN.s/m" min="0" max="100000000" start="15000"/>
     </ScalarVariable>
     <!-- index 15 -->
     <ScalarVariable name="primary.cy" valueReference="14" description="Lateral primary damping per axlebox" causality="parameter" variability="fixed" initial="exact">
-      <Real declaredType="TranslationalDamping" unit="N.s/m" displayUnit="kN.s/m" min="0" start="2000"/>
+      <Real declaredType="TranslationalDamping" unit="N.s/m" displayUnit="kN.s/m" min="0" max="100000000" start="2000"/>
     </ScalarVariable>
     <!-- index 16 -->
     <ScalarVariable name="primary.semi_spacing" valueReference="15" description="Lateral semi-spacing b of the axleboxes" causality="parameter" variability="fixed" initial="exact">
@@ -196,7 +200,7 @@
     </ScalarVariable>
     <!-- index 19 -->
     <ScalarVariable name="material.E" valueReference="18" description="Young&apos;s modulus of wheel and rail steel" causality="parameter" variability="fixed" initial="exact">
-      <Real declaredType="Pressure" unit="Pa" displayUnit="MPa" min="1000000000" start="210000000000"/>
+      <Real declaredType="Pressure" unit="Pa" displayUnit="MPa" min="1000000000" max="1000000000000" start="210000000000"/>
     </ScalarVariable>
     <!-- index 20 -->
     <ScalarVariable name="material.nu" valueReference="19" description="Poisson&apos;s ratio of wheel and rail steel" causality="parameter" variability="fixed" initial="exact">
@@ -208,11 +212,11 @@
     </ScalarVariable>
     <!-- index 22 -->
     <ScalarVariable name="rail.head_radius" valueReference="21" description="Transverse radius of the rail head at the contact (for the Hertz ellipse)" causality="parameter" variability="fixed" initial="exact">
-      <Real declaredType="Length" unit="m" displayUnit="mm" min="0.01" start="0.3"/>
+      <Real declaredType="Length" unit="m" displayUnit="mm" min="0.01" max="10" start="0.3"/>
     </ScalarVariable>
     <!-- index 23 -->
     <ScalarVariable name="track.radius" valueReference="22" description="Curve radius, positive for a left-hand curve; 0 is tangent track" causality="parameter" variability="fixed" initial="exact">
-      <Real declaredType="Length" unit="m" displayUnit="mm" start="0"/>
+      <Real declaredType="Length" unit="m" displayUnit="mm" min="-1000000" max="1000000" start="0"/>
     </ScalarVariable>
     <!-- index 24 -->
     <ScalarVariable name="track.superelevation" valueReference="23" description="Height of the right rail over the left rail" causality="parameter" variability="fixed" initial="exact">
@@ -380,7 +384,7 @@
     </ScalarVariable>
     <!-- index 65 -->
     <ScalarVariable name="track.curvature" valueReference="64" description="Track curvature at the wheelset, positive for a left-hand curve" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="SpinCreepage" unit="1/m"/>
+      <Real declaredType="Curvature" unit="1/m"/>
     </ScalarVariable>
     <!-- index 66 -->
     <ScalarVariable name="track.local_superelevation" valueReference="65" description="Superelevation at the wheelset (right rail over left), from track.file or the uniform curve" causality="output" variability="continuous" initial="calculated">

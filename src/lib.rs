@@ -14,6 +14,7 @@ pub mod contact;
 pub mod creep;
 pub mod dynamics;
 pub mod geometry;
+pub mod input_file;
 pub mod math;
 pub mod models;
 pub mod multibody;

@@ -46,6 +46,10 @@ pub enum Quantity {
     CreepMomentCoefficient,
     /// Spin creepage, 1/m.
     Spin,
+    /// Curvature of a track or a line, 1/m.
+    Curvature,
+    /// Coefficient c of an aerodynamic force c V², N·s²/m².
+    AerodynamicCoefficient,
     /// Dimensionless ratio (conicity, Y/Q, creepage).
     Ratio,
     /// Mass per unit length of a wire, kg/m.
@@ -57,7 +61,7 @@ pub enum Quantity {
 }
 
 impl Quantity {
-    pub const ALL: [Quantity; 20] = [
+    pub const ALL: [Quantity; 22] = [
         Quantity::Length,
         Quantity::Velocity,
         Quantity::Acceleration,
@@ -74,6 +78,8 @@ impl Quantity {
         Quantity::CreepCoefficient,
         Quantity::CreepMomentCoefficient,
         Quantity::Spin,
+        Quantity::Curvature,
+        Quantity::AerodynamicCoefficient,
         Quantity::Ratio,
         Quantity::MassPerLength,
         Quantity::BendingStiffness,
@@ -98,6 +104,8 @@ impl Quantity {
             Quantity::CreepCoefficient => "CreepCoefficient",
             Quantity::CreepMomentCoefficient => "CreepMomentCoefficient",
             Quantity::Spin => "SpinCreepage",
+            Quantity::Curvature => "Curvature",
+            Quantity::AerodynamicCoefficient => "AerodynamicCoefficient",
             Quantity::Ratio => "Ratio",
             Quantity::MassPerLength => "MassPerLength",
             Quantity::BendingStiffness => "BendingStiffness",
@@ -126,6 +134,9 @@ impl Quantity {
             Quantity::CreepCoefficient => u("N", 1, 1, -2, 0, const { &[du("MN", 1e-6)] }),
             Quantity::CreepMomentCoefficient => u("N.m", 1, 2, -2, 0, const { &[du("kN.m", 0.001)] }),
             Quantity::Spin => u("1/m", 0, -1, 0, 0, const { &[] }),
+            Quantity::Curvature => u("1/m", 0, -1, 0, 0, const { &[du("1/km", 1000.0)] }),
+            // N·s²/m² = kg/m in base units; named as the force law reads.
+            Quantity::AerodynamicCoefficient => u("N.s2/m2", 1, -1, 0, 0, const { &[] }),
             Quantity::Ratio => u("1", 0, 0, 0, 0, const { &[du("%", 100.0)] }),
             Quantity::MassPerLength => u("kg/m", 1, -1, 0, 0, const { &[] }),
             Quantity::BendingStiffness => u("N.m2", 1, 3, -2, 0, const { &[] }),
@@ -140,6 +151,7 @@ impl Quantity {
             Quantity::Angle | Quantity::Ratio | Quantity::AngularVelocity | Quantity::Time => None,
             Quantity::Mass | Quantity::MomentOfInertia => None,
             Quantity::MassPerLength | Quantity::BendingStiffness | Quantity::Rate => None,
+            Quantity::Curvature | Quantity::AerodynamicCoefficient => None,
             q => q.unit().display.first().map(|d| d.name),
         }
     }

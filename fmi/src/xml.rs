@@ -20,6 +20,14 @@ pub const LOG_CATEGORIES: [(&str, &str); 6] = [
 
 const GENERATION_TOOL: &str = concat!("railfmu ", env!("CARGO_PKG_VERSION"));
 
+/// `generationDateAndTime`: the release date of the generator's version, not the
+/// time of the build. A build time would change the description, and with it the
+/// GUID (a hash of the description), at every build, so that the committed
+/// modelDescription/ would always be stale and two builds of the same source would
+/// be different FMUs (reproducible builds, the idea behind SOURCE_DATE_EPOCH). The
+/// test `release_date_follows_the_version` makes a version change update it.
+const RELEASE: (&str, &str) = ("0.1.0", "2026-12-22T00:00:00Z");
+
 fn causality_name(c: Causality) -> &'static str {
     match c {
         Causality::Parameter => "parameter",
@@ -93,6 +101,7 @@ fn render(info: &ModelInfo, guid: &str) -> String {
     root.push_attribute(("author", info.author));
     root.push_attribute(("version", info.version));
     root.push_attribute(("generationTool", GENERATION_TOOL));
+    root.push_attribute(("generationDateAndTime", RELEASE.1));
     root.push_attribute(("variableNamingConvention", "structured"));
     root.push_attribute(("numberOfEventIndicators", "0"));
     emit(Event::Start(root));
@@ -307,6 +316,14 @@ mod tests {
         for flag in ["canHandleVariableCommunicationStepSize", "canGetAndSetFMUstate", "canSerializeFMUstate"] {
             assert!(none.contains(&format!(r#"{flag}="false""#)), "{flag}");
         }
+    }
+
+    #[test]
+    fn release_date_follows_the_version() {
+        assert_eq!(super::RELEASE.0, env!("CARGO_PKG_VERSION"), "a new version needs its release date in RELEASE");
+        let d = super::RELEASE.1.as_bytes();
+        // xs:dateTime in UTC: YYYY-MM-DDThh:mm:ssZ.
+        assert!(d.len() == 20 && d[4] == b'-' && d[7] == b'-' && d[10] == b'T' && d[19] == b'Z', "{}", super::RELEASE.1);
     }
 
     #[test]

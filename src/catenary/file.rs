@@ -197,14 +197,7 @@ struct StageEntry {
 
 /// Reads a file of at most [`MAX_FILE_BYTES`] as text.
 fn read_text(path: &Path) -> Result<String, String> {
-    let meta = std::fs::metadata(path).map_err(|e| format!("{}: {e}", path.display()))?;
-    if !meta.is_file() {
-        return Err(format!("{}: not a regular file", path.display()));
-    }
-    if meta.len() > MAX_FILE_BYTES {
-        return Err(format!("{}: {} bytes, more than the {MAX_FILE_BYTES} that a line or pantograph file may have", path.display(), meta.len()));
-    }
-    std::fs::read_to_string(path).map_err(|e| format!("{}: {e}", path.display()))
+    crate::input_file::read_text(path, "a line or pantograph file", MAX_FILE_BYTES)
 }
 
 /// The key whose value starts before `column` on line `line` (1-based, as serde_json

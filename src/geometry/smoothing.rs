@@ -93,7 +93,7 @@ impl<'a> Reinsch<'a> {
             .collect();
         let c: Vec<f64> = self.t.2.iter().map(|t| beta * t).collect();
         let ldl = PentadiagonalLdl::factor(&a, &b, &c)
-            .expect("the smoothing spline matrix is positive definite");
+            .expect("the profile's points are too dense or too irregular to be smoothed (the smoothing spline's system is not positive definite in floating point): thin the points or check their units");
         let mut u = self.qty.clone();
         ldl.solve(&mut u);
         (ldl, u)

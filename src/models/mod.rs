@@ -26,6 +26,21 @@ fn resolve_resource(resources: &std::path::Path, name: &str) -> std::path::PathB
     }
 }
 
+/// Bounds the work of one `fmi2DoStep`: a communication step `h` that needs more
+/// than `max_steps` internal steps of at most `step` (the parameter `step_name`) is
+/// discarded before any work, at `t`, with the longest step that would be taken, so
+/// that `fmi2DoStep(0, 1e9)` returns at once instead of running for days.
+fn exceeds_step_budget(t: f64, h: f64, step: f64, step_name: &str, max_steps: f64) -> Option<railfmu_fmi::StepOutcome> {
+    (h / step > max_steps).then(|| railfmu_fmi::StepOutcome::Discard {
+        reached: t,
+        reason: format!(
+            "the communication step {h} s needs more than {max_steps:e} internal steps of at most {step_name} = {step} s, the most one fmi2DoStep takes: use communication steps of at most {} s",
+            max_steps * step
+        ),
+        terminal: false,
+    })
+}
+
 /// How an integrator's advance over a communication step ends for the FMI layer: a
 /// state the model rejected (a physical limit) ends the run, a numerical failure
 /// may pass at a smaller communication step.

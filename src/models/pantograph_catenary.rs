@@ -1,7 +1,7 @@
 //! The `PantographCatenary` FMU: declaration of its variables and their mapping onto
 //! [`crate::catenary`] (design, line dynamics, pantograph, statistics).
 
-use crate::catenary::design::{CatenaryDesign, PantographDesign, Preset, Stage};
+use crate::catenary::design::{CatenaryDesign, PantographDesign, Preset, Stage, MAX_SPANS, MAX_SPAN_LENGTH};
 use std::path::Path;
 use crate::catenary::dynamics::{Catenary, ContactLoad, Options};
 use crate::catenary::pantograph::{ContactWire, Formulation, Pantograph};
@@ -94,6 +94,9 @@ impl From<V> for u32 {
 
 /// A negative start value of a design parameter means "the preset's value".
 const FROM_PRESET: f64 = -1.0;
+/// The most substeps one fmi2DoStep takes (100 s at the default 2 ms, some 30 s of
+/// computing).
+const MAX_SUBSTEPS_PER_CALL: f64 = 5e4;
 
 /// `solver.rho_inf` chosen from the contact formulation.
 const AUTO_RHO_INF: f64 = -1.0;
@@ -161,7 +164,7 @@ fn variables() -> Vec<Variable> {
     let d = |v: V, name: &'static str, q: Q, desc: &'static str| {
         Variable::real(v, name, FROM_PRESET).parameter().quantity(q).min(FROM_PRESET).describe(desc)
     };
-    let di = |v: V, name: &'static str, desc: &'static str| Variable::integer(v, name, -1).parameter().describe(desc);
+    let di = |v: V, name: &'static str, desc: &'static str| Variable::integer(v, name, -1).parameter().min(-1.0).describe(desc);
     let out = |v: V, name: &'static str, q: Q, desc: &'static str| {
         Variable::real(v, name, 0.0).output().quantity(q).describe(desc).depends_on::<V>(&[])
     };
@@ -173,8 +176,8 @@ fn variables() -> Vec<Variable> {
         Variable::real(UpliftForce, "pantograph.uplift_force", 0.0).input().quantity(Q::Force).describe("Additional (control) uplift force on the lowest frame, on top of pantograph.static_uplift and the aerodynamic force"),
         Variable::real(BaseZ, "pantograph.base_z", 0.0).input().quantity(Q::Length).min(-0.5).max(0.5).describe("Vertical displacement of the roof mounting (from the vehicle), upwards"),
         Variable::string(Preset, "preset", "EN50318-2002").parameter().describe("Reference set of the catenary and pantograph values: EN50318-2002 (EN 50318:2002 reference model) or EN50318-2018-simple (simple AC catenary and three-mass pantograph of EN 50318:2018 = the 2015 PantoCat benchmark); catenary.file and pantograph.file replace its line and pantograph; each value below overrides them when set"),
-        di(Spans, "catenary.spans", "Number of spans (-1: the line's; 10 in both presets); other counts repeat the line's spans and supports"),
-        d(SpanLength, "catenary.span_length", Q::Length, "Length of every span (-1: the line's; 60 m / 55 m)"),
+        di(Spans, "catenary.spans", "Number of spans (-1: the line's; 10 in both presets); other counts repeat the line's spans and supports").max(MAX_SPANS as f64),
+        d(SpanLength, "catenary.span_length", Q::Length, "Length of every span (-1: the line's; 60 m / 55 m)").max(MAX_SPAN_LENGTH),
         d(CwMass, "contact_wire.mass_per_length", Q::MassPerLength, "Contact wire mass per length (-1: the line's; 1.35 kg/m)"),
         d(CwTension, "contact_wire.tension", Q::Force, "Contact wire tension (-1: the line's; 20 kN / 22 kN)"),
         d(CwEa, "contact_wire.EA", Q::Force, "Contact wire axial stiffness (-1: the line's)"),
@@ -197,10 +200,10 @@ fn variables() -> Vec<Variable> {
         d(MessengerSupportStiffness, "messenger_support.stiffness", Q::TranslationalStiffness, "Vertical messenger support stiffness (-1: the line's)"),
         d(Alpha, "damping.alpha", Q::Rate, "Rayleigh damping, mass-proportional coefficient (-1: the line's; 0.0125 1/s)"),
         d(Beta, "damping.beta", Q::Time, "Rayleigh damping, stiffness-proportional coefficient (-1: the line's; 1e-4 s)"),
-        d(ElementLength, "catenary.element_length", Q::Length, "Largest finite-element length (-1: the line's; 1 m)"),
-        di(FirstSpan, "stats.first_span", "First evaluated span, 1-based (-1: the line's; 5)"),
-        di(LastSpan, "stats.last_span", "Last evaluated span, 1-based (-1: the line's; 6)"),
-        di(Stages, "pantograph.masses", "Number of pantograph masses, 1 to 3 (-1: the pantograph's; more through pantograph.file)"),
+        d(ElementLength, "catenary.element_length", Q::Length, "Largest finite-element length (-1: the line's; 1 m); the line may have at most 50 000 nodes per wire").max(MAX_SPAN_LENGTH),
+        di(FirstSpan, "stats.first_span", "First evaluated span, 1-based (-1: the line's; 5)").max(MAX_SPANS as f64),
+        di(LastSpan, "stats.last_span", "Last evaluated span, 1-based (-1: the line's; 6)").max(MAX_SPANS as f64),
+        di(Stages, "pantograph.masses", "Number of pantograph masses, 1 to 3 (-1: the pantograph's; more through pantograph.file)").max(3.0),
         d(M1, "pantograph.m1", Q::Mass, "Pan-head mass (-1: the pantograph's)"),
         d(K1, "pantograph.k1", Q::TranslationalStiffness, "Stiffness between the head and the next mass (-1: the pantograph's)"),
         d(C1, "pantograph.c1", Q::TranslationalDamping, "Damping between the head and the next mass (-1: the pantograph's)"),
@@ -211,7 +214,7 @@ fn variables() -> Vec<Variable> {
         d(K3, "pantograph.k3", Q::TranslationalStiffness, "Lower frame to roof stiffness (3 masses only) (-1: the pantograph's)"),
         d(C3, "pantograph.c3", Q::TranslationalDamping, "Lower frame to roof damping (3 masses only) (-1: the pantograph's)"),
         d(StaticUplift, "pantograph.static_uplift", Q::Force, "Static uplift force on the lowest frame (-1: the pantograph's; 120 N / 70 N)"),
-        Variable::real(AeroCoefficient, "pantograph.aero_coefficient", FROM_PRESET).parameter().describe("Aerodynamic uplift c V^2 on the lowest frame, in N.s2/m2 (negative: the pantograph's; 0 / 0.012571)"),
+        Variable::real(AeroCoefficient, "pantograph.aero_coefficient", FROM_PRESET).parameter().quantity(Q::AerodynamicCoefficient).max(1.0).describe("Aerodynamic uplift c V^2 on the lowest frame (negative: the pantograph's; 0 / 0.012571)"),
         Variable::real(ContactStiffness, "contact.stiffness", 50_000.0).parameter().quantity(Q::TranslationalStiffness).min(1.0).describe("Penalty stiffness of the elastic contact formulation (EN 50318: 50 kN/m)"),
         Variable::string(Formulation, "contact.formulation", "ECF").parameter().describe("ECF: penalty contact, loss of contact allowed; CCF: Lagrange multiplier, no separation"),
         Variable::real(StartPosition, "pantograph.start_position", 0.0).parameter().quantity(Q::Length).min(0.0).describe("Position of the contact point along the catenary at the start (0: the first support)"),
@@ -610,6 +613,9 @@ impl Model for PantographCatenary {
 
     fn do_step(&mut self, _ctx: &Context, values: &Values, t: f64, h: f64) -> StepOutcome {
         let run = self.run.as_mut().expect("initialized before stepping");
+        if let Some(discard) = super::exceeds_step_budget(t, h, run.max_step, "solver.step", MAX_SUBSTEPS_PER_CALL) {
+            return discard;
+        }
         if h < MIN_STEP {
             return StepOutcome::Discard {
                 reached: t,
@@ -697,6 +703,9 @@ impl Model for PantographCatenary {
         run.force = head[1];
         let mut inputs = [0.0; 3];
         r.f64s_into(&mut inputs)?;
+        if !head.iter().chain(&inputs).all(|v| v.is_finite()) {
+            return Err("the FMU state holds a contact point, force or inputs that are not finite".into());
+        }
         run.inputs = Inputs { speed: inputs[0], uplift_force: inputs[1], base_z: inputs[2] };
         run.pantograph.read(r)?;
         let mut stats = run.stats.state();

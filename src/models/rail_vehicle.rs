@@ -676,6 +676,9 @@ impl Model for RailVehicle {
         let Some(d) = self.derived.as_ref() else {
             return StepOutcome::Discard { reached: t, reason: "the model is not initialized".into(), terminal: true };
         };
+        if let Some(discard) = super::exceeds_step_budget(t, h, d.max_step, "solver.max_step", MAX_STEPS_PER_CALL) {
+            return discard;
+        }
         let v = &d.vehicle;
         // The leading wheelset's irregularity inputs, recorded at its station.
         let lead_x = v.bodies[v.wheelsets[d.leading].body].x;

@@ -26,6 +26,9 @@ use railfmu_fmi::{
 };
 
 use crate::track::curving::{self, GRAVITY};
+/// The most internal steps of solver.max_step one fmi2DoStep takes (about 2 s of
+/// computing on tangent track).
+const MAX_STEPS_PER_CALL: f64 = 1e6;
 /// Relative tolerance when the master sets none.
 const DEFAULT_TOLERANCE: f64 = 1e-6;
 
@@ -190,28 +193,28 @@ fn variables() -> Vec<Variable> {
     let state_out = |v: V, name: &'static str, q: Q, d: &'static str| Variable::real(v, name, 0.0).output().quantity(q).describe(d).depends_on::<V>(&[]);
     let mut vars = vec![
         Variable::real(Speed, "speed", 30.0).input().quantity(Q::Velocity).min(0.0).max(200.0).describe("Forward speed of the frame along the track"),
-        Variable::real(TractionTorque, "traction_torque", 0.0).input().quantity(Q::Torque).describe("Traction (positive) or braking torque on the axle"),
+        Variable::real(TractionTorque, "traction_torque", 0.0).input().quantity(Q::Torque).describe("Traction (positive) or braking torque on the axle").min(-1e6).max(1e6),
         Variable::real(Alignment, "track.irregularity.lateral", 0.0).input().quantity(Q::Length).min(-0.1).max(0.1).describe("Lateral alignment of the track under the wheelset, positive to the left (added to that of track.irregularities)"),
         p(Conicity, "wheel.conicity", 0.05, Q::Ratio, "Conicity γ of the wheel treads").min(0.0).max(1.0),
         p(WheelRadius, "wheel.radius", 0.46, Q::Length, "Nominal rolling radius r0").min(0.1).max(2.0),
         p(SemiDistance, "contact.semi_distance", 0.75, Q::Length, "Lateral semi-distance e between the contact points").min(0.3).max(1.5),
-        p(Mass, "wheelset.mass", 1813.0, Q::Mass, "Wheelset mass").min(1.0),
-        p(Ixx, "wheelset.Ixx", 1120.0, Q::MomentOfInertia, "Roll moment of inertia").min(1e-3),
-        p(Iyy, "wheelset.Iyy", 112.0, Q::MomentOfInertia, "Spin (axle) moment of inertia").min(1e-3),
-        p(Izz, "wheelset.Izz", 1120.0, Q::MomentOfInertia, "Yaw moment of inertia").min(1e-3),
-        p(Load, "wheelset.load", 91_307.0, Q::Force, "Weight of the frame's share carried by the axle, without the wheelset (Manchester vehicle 1: a quarter carbody and half a bogie frame); in curves its gravity and centrifugal force act on the axle").min(0.0),
-        p(Kx, "primary.kx", 31.391e6, Q::TranslationalStiffness, "Longitudinal primary stiffness per axlebox").min(0.0),
-        p(Ky, "primary.ky", 3.884e6, Q::TranslationalStiffness, "Lateral primary stiffness per axlebox").min(0.0),
-        p(Cx, "primary.cx", 15e3, Q::TranslationalDamping, "Longitudinal primary damping per axlebox").min(0.0),
-        p(Cy, "primary.cy", 2e3, Q::TranslationalDamping, "Lateral primary damping per axlebox").min(0.0),
+        p(Mass, "wheelset.mass", 1813.0, Q::Mass, "Wheelset mass").min(1.0).max(1e5),
+        p(Ixx, "wheelset.Ixx", 1120.0, Q::MomentOfInertia, "Roll moment of inertia").min(1e-3).max(1e5),
+        p(Iyy, "wheelset.Iyy", 112.0, Q::MomentOfInertia, "Spin (axle) moment of inertia").min(1e-3).max(1e5),
+        p(Izz, "wheelset.Izz", 1120.0, Q::MomentOfInertia, "Yaw moment of inertia").min(1e-3).max(1e5),
+        p(Load, "wheelset.load", 91_307.0, Q::Force, "Weight of the frame's share carried by the axle, without the wheelset (Manchester vehicle 1: a quarter carbody and half a bogie frame); in curves its gravity and centrifugal force act on the axle").min(0.0).max(1e6),
+        p(Kx, "primary.kx", 31.391e6, Q::TranslationalStiffness, "Longitudinal primary stiffness per axlebox").min(0.0).max(1e10),
+        p(Ky, "primary.ky", 3.884e6, Q::TranslationalStiffness, "Lateral primary stiffness per axlebox").min(0.0).max(1e10),
+        p(Cx, "primary.cx", 15e3, Q::TranslationalDamping, "Longitudinal primary damping per axlebox").min(0.0).max(1e8),
+        p(Cy, "primary.cy", 2e3, Q::TranslationalDamping, "Lateral primary damping per axlebox").min(0.0).max(1e8),
         p(SemiSpacing, "primary.semi_spacing", 1.0, Q::Length, "Lateral semi-spacing b of the axleboxes").min(0.0).max(2.0),
         p(CreepScale, "creep.scale", 1.0, Q::Ratio, "Factor on Kalker's creep coefficients").min(0.0).max(2.0),
         Variable::boolean(CreepSaturation, "creep.saturation", true).parameter().describe("Saturate the creep forces at the friction limit (Shen-Hedrick-Elkins)"),
-        p(YoungModulus, "material.E", 2.1e11, Q::Pressure, "Young's modulus of wheel and rail steel").min(1e9),
+        p(YoungModulus, "material.E", 2.1e11, Q::Pressure, "Young's modulus of wheel and rail steel").min(1e9).max(1e12),
         p(Poisson, "material.nu", 0.28, Q::Ratio, "Poisson's ratio of wheel and rail steel").min(0.0).max(0.5),
         p(Mu, "friction.mu", 0.36, Q::Ratio, "Coefficient of friction").min(0.0).max(2.0),
-        p(RailHeadRadius, "rail.head_radius", 0.3, Q::Length, "Transverse radius of the rail head at the contact (for the Hertz ellipse)").min(0.01),
-        p(TrackRadius, "track.radius", 0.0, Q::Length, "Curve radius, positive for a left-hand curve; 0 is tangent track"),
+        p(RailHeadRadius, "rail.head_radius", 0.3, Q::Length, "Transverse radius of the rail head at the contact (for the Hertz ellipse)").min(0.01).max(10.0),
+        p(TrackRadius, "track.radius", 0.0, Q::Length, "Curve radius, positive for a left-hand curve; 0 is tangent track").min(-1e6).max(1e6),
         p(Superelevation, "track.superelevation", 0.0, Q::Length, "Height of the right rail over the left rail").min(-0.3).max(0.3),
         p(InitY, "init.y", 0.0, Q::Length, "Initial lateral displacement").min(-0.05).max(0.05),
         p(InitYaw, "init.yaw", 0.0, Q::Angle, "Initial yaw angle").min(-0.1).max(0.1),
@@ -250,7 +253,7 @@ fn variables() -> Vec<Variable> {
     );
     let track_out = |v: V, name: &'static str, q: Q, d: &'static str| Variable::real(v, name, 0.0).output().quantity(q).describe(d).depends_on::<V>(&[]);
     vars.push(track_out(TrackS, "track.s", Q::Length, "Station (arc length) of the wheelset along the track"));
-    vars.push(track_out(TrackCurvature, "track.curvature", Q::Spin, "Track curvature at the wheelset, positive for a left-hand curve"));
+    vars.push(track_out(TrackCurvature, "track.curvature", Q::Curvature, "Track curvature at the wheelset, positive for a left-hand curve"));
     // `track.superelevation` is the parameter of the uniform track, so the output at the
     // wheelset's station carries another name.
     vars.push(track_out(TrackSuperelevation, "track.local_superelevation", Q::Length, "Superelevation at the wheelset (right rail over left), from track.file or the uniform curve"));
@@ -725,6 +728,9 @@ impl Model for Wheelset {
     }
 
     fn do_step(&mut self, ctx: &Context, values: &Values, t: f64, h: f64) -> StepOutcome {
+        if let Some(discard) = super::exceeds_step_budget(t, h, self.max_step, "solver.max_step", MAX_STEPS_PER_CALL) {
+            return discard;
+        }
         let params = self.params.as_ref().expect("initialized before stepping");
         let inputs = Self::inputs(values);
         let settings =
@@ -833,6 +839,9 @@ impl Model for Wheelset {
         let initialized = r.bool()?;
         let mut x = [0.0; N_STATES];
         r.f64s_into(&mut x)?;
+        if !x.iter().all(|v| v.is_finite()) {
+            return Err("the FMU state holds a wheelset state that is not finite".into());
+        }
         self.x = State::from(x);
         self.solver = Integrator::read(r)?;
         let mut i = [0.0; 4];
@@ -850,6 +859,10 @@ impl Model for Wheelset {
         let mut wheels = [[0.0; WHEEL_FORCE_VALUES]; 2];
         for wf in wheels.iter_mut() {
             r.f64s_into(wf)?;
+        }
+        let finite = |v: &[f64]| v.iter().all(|x| x.is_finite());
+        if !(finite(&i) && finite(&head) && wheels.iter().all(|w| finite(w))) {
+            return Err("the FMU state holds inputs or forces that are not finite".into());
         }
         self.forces = has_forces.then(|| {
             let inputs = Inputs { speed: head[0], torque: head[1], alignment: head[2] };

@@ -247,14 +247,7 @@ fn one(v: &serde_json::Value, key: &str) -> Result<f64, String> {
 impl VehicleFile {
     /// Reads a vehicle file: a regular file of at most [`MAX_FILE_BYTES`].
     pub fn read(path: &Path) -> Result<Self, String> {
-        let meta = std::fs::metadata(path).map_err(|e| format!("{}: {e}", path.display()))?;
-        if !meta.is_file() {
-            return Err(format!("{}: not a regular file", path.display()));
-        }
-        if meta.len() > MAX_FILE_BYTES {
-            return Err(format!("{}: {} bytes, more than the {} a vehicle file may have", path.display(), meta.len(), MAX_FILE_BYTES));
-        }
-        let text = std::fs::read_to_string(path).map_err(|e| format!("{}: {e}", path.display()))?;
+        let text = crate::input_file::read_text(path, "a vehicle file", MAX_FILE_BYTES)?;
         Self::parse(&text, &path.display().to_string())
     }
 

@@ -735,6 +735,14 @@ fn unknown_extension() -> String {
         .to_string()
 }
 
+/// Largest profile file read [bytes]: a measured profile has a few thousand points
+/// (about 100 kB); this also bounds the points the smoothing spline is fitted to
+/// (see [`MAX_POINTS`]).
+pub const MAX_FILE_BYTES: u64 = 4 << 20;
+/// Most points of a profile: the contact tables and the smoothing spline grow with
+/// them (160 000 points took 6 s to initialise).
+pub const MAX_POINTS: usize = 20_000;
+
 /// The points of a profile file in the canonical convention, unsmoothed.
 pub fn read_points(path: &Path, kind: Option<Kind>) -> Result<ProfilePoints, ProfileError> {
     let source = path.display().to_string();
@@ -742,10 +750,10 @@ pub fn read_points(path: &Path, kind: Option<Kind>) -> Result<ProfilePoints, Pro
         return Err(parse_error(&source, 0, unknown_extension()));
     };
     let kind = agree(&source, 0, kind, implied)?;
-    let bytes = std::fs::read(path).map_err(|e| parse_error(&source, 0, e.to_string()))?;
+    let bytes = crate::input_file::read_bytes(path, "a profile file", MAX_FILE_BYTES).map_err(|e| parse_error(&source, 0, e))?;
     let text = String::from_utf8_lossy(&bytes);
     let text = text.strip_prefix('\u{feff}').unwrap_or(&text);
-    match format {
+    let points = match format {
         Format::Simpack => parse_simpack(text, &source, kind),
         Format::MiniProf => parse_miniprof(
             text,
@@ -753,7 +761,14 @@ pub fn read_points(path: &Path, kind: Option<Kind>) -> Result<ProfilePoints, Pro
             kind.expect("MiniProf extensions fix the kind"),
         ),
         Format::Plain => parse_plain(text, &source, kind),
+    }?;
+    if points.y.len() > MAX_POINTS {
+        return Err(parse_error(&source, 0, format!(
+            "{} points, more than the {MAX_POINTS} a profile may have (a measured profile has a few thousand): thin the points",
+            points.y.len()
+        )));
     }
+    Ok(points)
 }
 
 #[cfg(test)]

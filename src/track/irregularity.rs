@@ -348,7 +348,7 @@ impl Irregularities {
 
     /// Reads a CSV record file.
     pub fn read_csv(path: &Path) -> Result<Self, String> {
-        let text = std::fs::read_to_string(path).map_err(|e| format!("{}: {e}", path.display()))?;
+        let text = crate::input_file::read_text(path, "an irregularity record", MAX_FILE_BYTES)?;
         Self::parse_csv(&text, &path.display().to_string())
     }
 
@@ -645,6 +645,8 @@ const SAMPLES_PER_LAMBDA_MIN: f64 = 16.0;
 const MIN_HARMONICS: f64 = 64.0;
 /// Largest synthetic record (samples; 32 bytes each).
 const MAX_SAMPLES: usize = 1 << 22;
+/// Largest irregularity record file read [bytes]: 100 km sampled every 0.25 m.
+pub const MAX_FILE_BYTES: u64 = 64 << 20;
 
 /// A synthetic irregularity: spectrum, seed and wavelength band.
 #[derive(Clone, Copy, Debug, PartialEq)]

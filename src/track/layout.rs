@@ -30,6 +30,10 @@ pub struct Layout {
 /// The header the CSV format requires (first non-comment line).
 pub const CSV_HEADER: &str = "s,curvature,superelevation,grade";
 
+/// Largest layout file read [bytes]: a layout lists the stations where curvature,
+/// superelevation or grade change, a few per kilometre.
+pub const MAX_FILE_BYTES: u64 = 16 << 20;
+
 impl Layout {
     /// The stations of the rows in (a, b] (where the rates of curvature,
     /// superelevation and grade may jump), by bisection.
@@ -73,7 +77,7 @@ impl Layout {
 
     /// Reads a CSV layout file.
     pub fn read_csv(path: &Path) -> Result<Self, String> {
-        let text = std::fs::read_to_string(path).map_err(|e| format!("{}: {e}", path.display()))?;
+        let text = crate::input_file::read_text(path, "a track layout file", MAX_FILE_BYTES)?;
         Self::parse_csv(&text, &path.display().to_string())
     }
 
@@ -98,7 +102,7 @@ impl Layout {
     /// Reads a layout file: JSON when its name ends in `.json`, CSV otherwise.
     pub fn read(path: &Path) -> Result<Self, String> {
         if path.extension().is_some_and(|e| e.eq_ignore_ascii_case("json")) {
-            let text = std::fs::read_to_string(path).map_err(|e| format!("{}: {e}", path.display()))?;
+            let text = crate::input_file::read_text(path, "a track layout file", MAX_FILE_BYTES)?;
             Self::parse_json(&text, &path.display().to_string())
         } else {
             Self::read_csv(path)

@@ -105,7 +105,8 @@ def test_every_direct_feedthrough_is_declared(unzipped):
                 if out not in changed and u.name in deps:
                     unseen.append(f"{out} on {u.name}")
         if unseen:
-            warnings.warn(f"{name}: declared dependencies not seen at this operating point: " + "; ".join(unseen))
+            warnings.warn(f"{name}: {len(unseen)} declared dependencies not seen at this operating point, "
+                          f"e.g. " + "; ".join(unseen[:5]))
         assert not missing, f"{name}: undeclared direct feedthrough: " + "; ".join(missing)
     finally:
         s.terminate()
