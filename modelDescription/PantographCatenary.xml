@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="PantographCatenary" guid="{08e245b3-2be3-c2ab-e794-1201c9eb72b9}" description="Pantograph running under an overhead contact line: ANCF contact and messenger wires with droppers, lumped-mass pantograph, penalty or constraint contact, EN 50318 contact-force statistics" author="railfmu" version="0.1.0" generationTool="railfmu 0.1.0" generationDateAndTime="2026-12-22T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="PantographCatenary" guid="{7a068b17-029e-ca72-5cdb-49dbb716f9f4}" description="Pantograph running under an overhead contact line: ANCF contact and messenger wires with droppers, lumped-mass pantograph, penalty or constraint contact, EN 50318 contact-force statistics" author="railfmu" version="0.1.0" generationTool="railfmu 0.1.0" generationDateAndTime="2026-12-22T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="PantographCatenary" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -115,7 +115,7 @@
     </ScalarVariable>
     <!-- index 5 -->
     <ScalarVariable name="catenary.spans" valueReference="4" description="Number of spans (-1: the line&apos;s; 10 in both presets); other counts repeat the line&apos;s spans and supports" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="-1" max="200" start="-1"/>
+      <Integer min="-1" max="100" start="-1"/>
     </ScalarVariable>
     <!-- index 6 -->
     <ScalarVariable name="catenary.span_length" valueReference="5" description="Length of every span (-1: the line&apos;s; 60 m / 55 m)" causality="parameter" variability="fixed" initial="exact">
@@ -215,11 +215,11 @@
     </ScalarVariable>
     <!-- index 30 -->
     <ScalarVariable name="stats.first_span" valueReference="29" description="First evaluated span, 1-based (-1: the line&apos;s; 5)" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="-1" max="200" start="-1"/>
+      <Integer min="-1" max="100" start="-1"/>
     </ScalarVariable>
     <!-- index 31 -->
     <ScalarVariable name="stats.last_span" valueReference="30" description="Last evaluated span, 1-based (-1: the line&apos;s; 6)" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="-1" max="200" start="-1"/>
+      <Integer min="-1" max="100" start="-1"/>
     </ScalarVariable>
     <!-- index 32 -->
     <ScalarVariable name="pantograph.masses" valueReference="31" description="Number of pantograph masses, 1 to 3 (-1: the pantograph&apos;s; more through pantograph.file)" causality="parameter" variability="fixed" initial="exact">

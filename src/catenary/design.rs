@@ -206,11 +206,13 @@ fn non_negative(name: &str, v: f64) -> Result<(), DesignError> {
 
 /// The most spans, droppers per span and finite-element stations a line may have:
 /// every size read from a file is checked against these before anything is
-/// allocated for it (200 spans are 10 km or more; 50 000 stations are 400 000
-/// coordinates, about 100 MB of band factor).
-pub const MAX_SPANS: usize = 200;
+/// allocated for it. The initialisation grows faster than linearly with the line
+/// (release build, loaded 2-core machine: 20 spans 0.9 s, 50 spans 2.9 s, 100 spans
+/// 10 s, 200 spans 39 s; 12 000 stations 16 s), so the limits keep it near 10 s:
+/// 100 spans are 5 to 6 km, 15 000 stations 100 spans of 60 m at 0.4 m elements.
+pub const MAX_SPANS: usize = 100;
 pub const MAX_DROPPERS_PER_SPAN: usize = 64;
-pub const MAX_STATIONS: usize = 50_000;
+pub const MAX_STATIONS: usize = 15_000;
 /// Longest span accepted [m]: real spans are up to about 80 m; this bounds the
 /// line's length, which the FMU samples every 0.5 m.
 pub const MAX_SPAN_LENGTH: f64 = 500.0;
@@ -743,7 +745,7 @@ mod tests {
         };
         assert!(err(&|c| c.set_span_count(0).unwrap()).contains("spans"));
         assert!(err(&|c| c.spans[0].length = 600.0).contains("longer than 500 m"));
-        assert!(ok.clone().set_span_count(1_000_000_000).unwrap_err().0.contains("at most 200"));
+        assert!(ok.clone().set_span_count(1_000_000_000).unwrap_err().0.contains("at most 100"));
         assert!(err(&|c| c.set_droppers(&[5.0, 70.0])).contains("outside the span"));
         assert!(err(&|c| c.set_droppers(&[10.0, 5.0])).contains("must increase"));
         assert!(err(&|c| c.set_droppers(&[])).contains("at least one dropper"));
