@@ -139,17 +139,27 @@ fn fields(line: &str) -> Vec<&str> {
 // ---------------------------------------------------------------------------------
 // SIMPACK
 
-/// The text before a `!` or `%` comment that is not inside single quotes.
-fn strip_simpack_comment(line: &str) -> &str {
+/// The text before a `!` or `%` comment that is not inside single quotes; None when
+/// a quote is not closed on its line (the rest of the file would be read as text).
+fn strip_simpack_comment(line: &str) -> Option<&str> {
     let mut quoted = false;
     for (i, c) in line.char_indices() {
         match c {
             '\'' => quoted = !quoted,
-            '!' | '%' if !quoted => return &line[..i],
+            '!' | '%' if !quoted => return Some(&line[..i]),
             _ => {}
         }
     }
-    line
+    (!quoted).then_some(line)
+}
+
+/// A SIMPACK switch: 0 or 1, nothing else.
+fn flag(source: &str, line: usize, key: &str, value: &str) -> Result<bool, ProfileError> {
+    match number(source, line, value)? {
+        x if x == 0.0 => Ok(false),
+        x if x == 1.0 => Ok(true),
+        _ => Err(parse_error(source, line, format!("{key} = {value}: 0 or 1 expected"))),
+    }
 }
 
 /// Reads a SIMPACK profile (module documentation); `kind` is what the caller (or
@@ -180,7 +190,9 @@ pub fn parse_simpack(
     for (index, raw) in text.lines().enumerate() {
         let line = index + 1;
         last_line = line;
-        let content = strip_simpack_comment(raw).trim();
+        let content = strip_simpack_comment(raw)
+            .ok_or_else(|| parse_error(source, line, "a quote (') is not closed on this line"))?
+            .trim();
         if content.is_empty() {
             continue;
         }
@@ -276,7 +288,10 @@ pub fn parse_simpack(
         let (key, value) = (key.trim(), value.trim());
         match (section, key) {
             (Section::Header, "version") => {
-                number(source, line, value)?;
+                // The profile format has had one version; another is not this format.
+                if number(source, line, value)? != 1.0 {
+                    return Err(parse_error(source, line, format!("version = {value}: only SIMPACK profile version 1 is known")));
+                }
             }
             (Section::Header, "type") => {
                 // An integer flag, though SIMPACK writers may print it as a real.
@@ -301,9 +316,9 @@ pub fn parse_simpack(
             (Section::Spline, "bound.y.max") => y_max = number(source, line, value)?,
             (Section::Spline, "bound.z.min") => z_min = number(source, line, value)?,
             (Section::Spline, "bound.z.max") => z_max = number(source, line, value)?,
-            (Section::Spline, "mirror.y") => mirror_y = number(source, line, value)? == 1.0,
-            (Section::Spline, "mirror.z") => mirror_z = number(source, line, value)? == 1.0,
-            (Section::Spline, "inversion") => inversion = number(source, line, value)? == 1.0,
+            (Section::Spline, "mirror.y") => mirror_y = flag(source, line, key, value)?,
+            (Section::Spline, "mirror.z") => mirror_z = flag(source, line, key, value)?,
+            (Section::Spline, "inversion") => inversion = flag(source, line, key, value)?,
             (Section::Spline, "units.len.f") => {
                 units = number(source, line, value)?;
                 if units <= 0.0 {
@@ -743,6 +758,41 @@ pub const MAX_FILE_BYTES: u64 = 4 << 20;
 /// them (160 000 points took 6 s to initialise).
 pub const MAX_POINTS: usize = 20_000;
 
+/// Whether points read from a file look like a real profile of their kind: a file
+/// that parses may still be garbled (scaled by 1000, upside down, a rail given as a
+/// wheel). Real profiles are 50 to 200 mm wide. A wheel has no point that stands
+/// 10 mm or more above both ends (that is a rail's crown, or a flange upside down)
+/// and is not flat (a flangeless cone is legitimate, a level line gives no contact
+/// geometry); a rail has its crown, the highest point, inside the profile.
+fn plausible(p: &ProfilePoints) -> Result<(), String> {
+    let (n, y, z) = (p.y.len(), &p.y, &p.z);
+    if n < 3 {
+        return Ok(()); // the profile reader says what is missing
+    }
+    let range = |v: &[f64]| v.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &x| (a.min(x), b.max(x)));
+    let ((y0, y1), (z0, z1)) = (range(y), range(z));
+    let (width, height) = (y1 - y0, z1 - z0);
+    if !(0.01..=0.5).contains(&width) || height > 0.3 {
+        return Err(format!(
+            "the profile is {:.1} mm wide and {:.1} mm high, outside the range of real profiles (50 to 200 mm wide): are its units right?",
+            width * 1e3,
+            height * 1e3
+        ));
+    }
+    let ends = z[0].max(z[n - 1]);
+    match p.kind {
+        Kind::Wheel if z1 - ends >= 0.01 => Err(format!(
+            "a wheel profile has its flange below the tread, but this one has a point {:.0} mm above both its ends: is it upside down, or a rail profile?",
+            (z1 - ends) * 1e3
+        )),
+        Kind::Wheel if height < 1e-3 => Err("the wheel profile is flat (it rises by less than 1 mm over its width): no flange, no conicity".into()),
+        Kind::Rail if z[0] == z1 || z[n - 1] == z1 => Err(
+            "a rail profile has its crown, the highest point, inside the profile, but this one's lies at an end: is it upside down, or a wheel profile?".into(),
+        ),
+        _ => Ok(()),
+    }
+}
+
 /// The points of a profile file in the canonical convention, unsmoothed.
 pub fn read_points(path: &Path, kind: Option<Kind>) -> Result<ProfilePoints, ProfileError> {
     let source = path.display().to_string();
@@ -762,6 +812,7 @@ pub fn read_points(path: &Path, kind: Option<Kind>) -> Result<ProfilePoints, Pro
         ),
         Format::Plain => parse_plain(text, &source, kind),
     }?;
+    plausible(&points).map_err(|m| parse_error(&source, 0, m))?;
     if points.y.len() > MAX_POINTS {
         return Err(parse_error(&source, 0, format!(
             "{} points, more than the {MAX_POINTS} a profile may have (a measured profile has a few thousand): thin the points",
@@ -831,6 +882,39 @@ mod tests {
                 .fold((0.0, 0.0), |a, b| if b.0 > a.0 { b } else { a });
             assert!(worst < 0.5 * DEFAULT_TOLERANCE, "{file}: {worst} at {at}");
             std::fs::remove_file(&path).unwrap();
+        }
+    }
+
+    /// Garbled profiles that parse are refused with what looks wrong (issue 15).
+    #[test]
+    fn implausible_profiles_are_refused() {
+        let points = |p: &Profile, kind: Kind, f: &dyn Fn(f64, f64) -> (f64, f64)| {
+            let (y, z): (Vec<f64>, Vec<f64>) = p.spline().nodes().iter().zip(p.spline().values()).map(|(&y, &z)| f(y, z)).unzip();
+            ProfilePoints { kind, name: String::new(), y, z }
+        };
+        let (wheel, rail) = (s1002().unwrap(), uic60().unwrap());
+        assert_eq!(plausible(&points(&wheel, Kind::Wheel, &|y, z| (y, z))), Ok(()));
+        assert_eq!(plausible(&points(&rail, Kind::Rail, &|y, z| (y, z))), Ok(()));
+        assert_eq!(plausible(&points(&conical(0.05).unwrap(), Kind::Wheel, &|y, z| (y, z))), Ok(()), "a cone is a wheel");
+        let refused = |p: ProfilePoints, what: &str| assert!(plausible(&p).unwrap_err().contains(what), "{what}");
+        refused(points(&wheel, Kind::Wheel, &|y, z| (1000.0 * y, 1000.0 * z)), "units");
+        refused(points(&wheel, Kind::Wheel, &|y, z| (y, -z)), "upside down");
+        refused(points(&rail, Kind::Wheel, &|y, z| (y, z)), "rail profile");
+        refused(points(&wheel, Kind::Wheel, &|y, _| (y, 0.0)), "flat");
+        refused(points(&rail, Kind::Rail, &|y, z| (y, -z)), "upside down");
+        refused(points(&wheel, Kind::Rail, &|y, z| (y, z)), "wheel profile");
+    }
+
+    #[test]
+    fn unknown_simpack_versions_switches_and_open_quotes_are_refused() {
+        assert!(parse_simpack(WHEEL, "w.prw", None).is_ok());
+        for (bad, what) in [
+            (WHEEL.replace("version = 1", "version = 99"), "version"),
+            (WHEEL.replace("mirror.y = 1", "mirror.y = 2"), "mirror.y"),
+            (WHEEL.replace("inversion = 1", "inversion = 1 'open"), "quote"),
+        ] {
+            let e = parse_simpack(&bad, "w.prw", None).unwrap_err().to_string();
+            assert!(e.contains(what), "{what}: {e}");
         }
     }
 

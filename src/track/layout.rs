@@ -34,6 +34,10 @@ pub const CSV_HEADER: &str = "s,curvature,superelevation,grade";
 /// superelevation or grade change, a few per kilometre.
 pub const MAX_FILE_BYTES: u64 = 16 << 20;
 
+/// Steepest grade accepted (rise over run): the steepest rack railway (Pilatus)
+/// climbs 0.48, adhesion lines stay below 0.1; a larger grade is a unit mistake.
+pub const MAX_GRADE: f64 = 0.5;
+
 impl Layout {
     /// The stations of the rows in (a, b] (where the rates of curvature,
     /// superelevation and grade may jump), by bisection.
@@ -51,6 +55,9 @@ impl Layout {
         for (i, r) in rows.iter().enumerate() {
             if ![r.s, r.curvature, r.superelevation, r.grade].iter().all(|v| v.is_finite()) {
                 return Err(format!("row {}: a value is not a finite number", i + 1));
+            }
+            if r.grade.abs() > MAX_GRADE {
+                return Err(format!("row {}: grade {} is steeper than {MAX_GRADE} (rise over run), steeper than any railway: is it in per mille?", i + 1, r.grade));
             }
             if i > 0 && !(r.s > rows[i - 1].s) {
                 return Err(format!("row {}: station s = {} does not increase (previous {})", i + 1, r.s, rows[i - 1].s));
@@ -164,6 +171,14 @@ mod tests {
         assert_eq!(l.rows()[1], LayoutRow { s: 100.0, curvature: 0.001, superelevation: 0.15, grade: 0.002 });
         let (v, rate) = l.values(50.0, l.segment(50.0, 0));
         assert!((v[0] - 0.0005).abs() < 1e-15 && (rate[1] - 0.0015).abs() < 1e-15);
+    }
+
+    #[test]
+    fn a_grade_steeper_than_any_railway_is_refused() {
+        let row = |grade| LayoutRow { s: 0.0, curvature: 0.0, superelevation: 0.0, grade };
+        assert!(Layout::new(vec![row(0.48)]).is_ok(), "the Pilatus railway");
+        assert!(Layout::new(vec![row(1e308)]).unwrap_err().contains("steeper"));
+        assert!(Layout::new(vec![row(-0.6)]).unwrap_err().contains("steeper"));
     }
 
     #[test]
