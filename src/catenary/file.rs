@@ -403,7 +403,7 @@ mod tests {
         assert!(e.contains("droppers: give"), "{e}");
         // Sizes are checked before anything is allocated for them.
         let e = line_error(|v| v["spans"][0]["count"] = 1_000_000_000_000u64.into());
-        assert!(e.contains("spans: 1000000000000 in all, more than 200"), "{e}");
+        assert!(e.contains(&format!("spans: 1000000000000 in all, more than {}", crate::catenary::design::MAX_SPANS)), "{e}");
         let e = line_error(|v| v["spans"][0]["droppers"] = serde_json::json!((1..100).map(|k| k as f64 * 0.5).collect::<Vec<_>>()));
         assert!(e.contains("more than 64"), "{e}");
         let e = line_error(|v| v["element_length"] = 1e-6.into());

@@ -799,8 +799,9 @@ pub fn read_points(path: &Path, kind: Option<Kind>) -> Result<ProfilePoints, Pro
     let Some((format, implied)) = Format::from_path(path) else {
         return Err(parse_error(&source, 0, unknown_extension()));
     };
-    let kind = agree(&source, 0, kind, implied)?;
+    // Read first: a directory or a FIFO named *.prw is not "a wheel profile".
     let bytes = crate::input_file::read_bytes(path, "a profile file", MAX_FILE_BYTES).map_err(|e| parse_error(&source, 0, e))?;
+    let kind = agree(&source, 0, kind, implied)?;
     let text = String::from_utf8_lossy(&bytes);
     let text = text.strip_prefix('\u{feff}').unwrap_or(&text);
     let points = match format {
