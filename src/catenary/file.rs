@@ -197,14 +197,7 @@ struct StageEntry {
 
 /// Reads a file of at most [`MAX_FILE_BYTES`] as text.
 fn read_text(path: &Path) -> Result<String, String> {
-    let meta = std::fs::metadata(path).map_err(|e| format!("{}: {e}", path.display()))?;
-    if !meta.is_file() {
-        return Err(format!("{}: not a regular file", path.display()));
-    }
-    if meta.len() > MAX_FILE_BYTES {
-        return Err(format!("{}: {} bytes, more than the {MAX_FILE_BYTES} that a line or pantograph file may have", path.display(), meta.len()));
-    }
-    std::fs::read_to_string(path).map_err(|e| format!("{}: {e}", path.display()))
+    crate::input_file::read_text(path, "a line or pantograph file", MAX_FILE_BYTES)
 }
 
 /// The key whose value starts before `column` on line `line` (1-based, as serde_json
@@ -410,7 +403,7 @@ mod tests {
         assert!(e.contains("droppers: give"), "{e}");
         // Sizes are checked before anything is allocated for them.
         let e = line_error(|v| v["spans"][0]["count"] = 1_000_000_000_000u64.into());
-        assert!(e.contains("spans: 1000000000000 in all, more than 200"), "{e}");
+        assert!(e.contains(&format!("spans: 1000000000000 in all, more than {}", crate::catenary::design::MAX_SPANS)), "{e}");
         let e = line_error(|v| v["spans"][0]["droppers"] = serde_json::json!((1..100).map(|k| k as f64 * 0.5).collect::<Vec<_>>()));
         assert!(e.contains("more than 64"), "{e}");
         let e = line_error(|v| v["element_length"] = 1e-6.into());
