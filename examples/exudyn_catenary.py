@@ -14,6 +14,10 @@ point, updated before every step), its droppers are linear (bilateral) springs
 would measure Python, not Exudyn), and there is no Rayleigh damping. railfmu runs
 its full FMU through fmpy: pantograph, ECF contact, slack droppers, damping and
 statistics. The static solve is timed separately and left out of both figures.
+Its wires start at the strain -T/EA and both anchors are fixed, so the sagging
+messenger carries more than its design tension: good enough for timing; the
+cross-verification of the same line (form-found tensions, dropper lengths and
+support preloads, a moving force in both codes) is tests/python/test_pantograph_exudyn.py.
 
     python examples/exudyn_catenary.py [--fmu target/fmu/PantographCatenary.fmu] [--end-time 7.1] [--element 1.0] [--step 0.002]
 
