@@ -23,7 +23,7 @@
 //! from the communication point on (ẋ = u integrates to Σ u h) at the cost of one
 //! evaluation; with unchanged inputs a step costs one evaluation in all.
 
-use super::newton::{Newton, Statistics};
+use super::newton::{landing, Newton, Statistics};
 use super::tr_bdf2::{Settings, StepFailure};
 use super::OdeSystem;
 use nalgebra::allocator::Allocator;
@@ -170,15 +170,7 @@ where
                     h = h.min(MAX_RATIO * hp);
                 }
             }
-            // Land exactly on the communication point, without a sliver step after it.
-            if h >= remaining * (1.0 - 1e-12) {
-                h = remaining;
-            } else if h > 0.5 * remaining {
-                h = 0.5 * remaining;
-            }
-            if h < settings.min_step && h < remaining {
-                return Err(StepFailure::StepTooSmall { t: *t, h });
-            }
+            h = landing(h, remaining, *t, settings.min_step)?;
             // ψ and β of the step: BDF2 with a history, implicit Euler without.
             let (psi, beta, constant) = match &self.previous {
                 Some((xp, hp)) => {
@@ -190,22 +182,16 @@ where
                 None => (x.clone(), h, 1.0),
             };
             if !self.newton.factor(beta) {
-                if !fresh_jac {
-                    self.newton.update_jacobian(sys, x);
-                    fresh_jac = true;
-                    continue;
+                if !self.newton.renew(sys, x, &mut fresh_jac) {
+                    self.h = 0.25 * h;
                 }
-                self.h = 0.25 * h;
                 continue;
             }
             let guess = &*x + &f0 * h;
             let Some((y, rate)) = self.newton.iterate(sys, &psi, guess, beta, x, rtol) else {
                 self.newton.stats.rejected += 1;
                 // Newton failed: refresh the Jacobian first, then shrink the step.
-                if !fresh_jac {
-                    self.newton.update_jacobian(sys, x);
-                    fresh_jac = true;
-                } else {
+                if !self.newton.renew(sys, x, &mut fresh_jac) {
                     self.h = 0.25 * h;
                 }
                 continue;
@@ -238,15 +224,7 @@ where
             if h != remaining || factor < 1.0 {
                 self.h = h * factor;
             }
-            if rate > 0.3 {
-                self.newton.jac_valid = false;
-            }
-            if !self.newton.jac_valid && *t < t_end {
-                self.newton.update_jacobian(sys, x);
-                fresh_jac = true;
-            } else {
-                fresh_jac = false;
-            }
+            fresh_jac = self.newton.after_step(sys, x, rate, *t < t_end);
         }
         self.slope = Some(f0);
         Ok(())

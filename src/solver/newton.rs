@@ -4,6 +4,7 @@
 //! remembered between solves (Hairer & Wanner, *Solving ODEs II*, §IV.8).
 
 use super::lu::Lu;
+use super::tr_bdf2::StepFailure;
 use super::OdeSystem;
 use nalgebra::allocator::Allocator;
 use nalgebra::{DefaultAllocator, Dim, OMatrix, OVector};
@@ -189,4 +190,47 @@ where
         }
         None
     }
+
+    /// After a failed factorisation or Newton solve: a Jacobian older than the step is
+    /// renewed (true: retry the same step), a fresh one leaves only a smaller step
+    /// (false). `fresh` tells and is updated.
+    pub fn renew<S: OdeSystem<Dm>>(&mut self, sys: &S, x: &OVector<f64, Dm>, fresh: &mut bool) -> bool {
+        if *fresh {
+            return false;
+        }
+        self.update_jacobian(sys, x);
+        *fresh = true;
+        true
+    }
+
+    /// After an accepted step whose Newton solve contracted at `rate`: a slow
+    /// contraction asks for a new Jacobian, taken at once at `x` when the span goes
+    /// on (`more`). Returns whether the Jacobian is then fresh.
+    pub fn after_step<S: OdeSystem<Dm>>(&mut self, sys: &S, x: &OVector<f64, Dm>, rate: f64, more: bool) -> bool {
+        if rate > 0.3 {
+            self.jac_valid = false;
+        }
+        if !self.jac_valid && more {
+            self.update_jacobian(sys, x);
+            return true;
+        }
+        false
+    }
+}
+
+/// The step towards a communication point `remaining` away: `h`, or exactly the rest
+/// (without a sliver step after it); an error when it falls below `min_step` short of
+/// the point.
+pub fn landing(h: f64, remaining: f64, t: f64, min_step: f64) -> Result<f64, StepFailure> {
+    let h = if h >= remaining * (1.0 - 1e-12) {
+        remaining
+    } else if h > 0.5 * remaining {
+        0.5 * remaining
+    } else {
+        h
+    };
+    if h < min_step && h < remaining {
+        return Err(StepFailure::StepTooSmall { t, h });
+    }
+    Ok(h)
 }

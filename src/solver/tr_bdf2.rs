@@ -16,7 +16,7 @@
 //! components do not inflate it. Creep forces make the wheelset equations very stiff
 //! at low speed (eigenvalues ≈ −2 f22/(m V)), which is why an implicit method is used.
 
-use super::newton::{Newton, Statistics};
+use super::newton::{landing, Newton, Statistics};
 use super::OdeSystem;
 use nalgebra::allocator::Allocator;
 use nalgebra::{DefaultAllocator, Dim, OVector};
@@ -149,23 +149,12 @@ where
         while *t < t_end {
             let remaining = t_end - *t;
             let mut h = self.h.min(settings.max_step);
-            // Land exactly on the communication point, without a sliver step after it.
-            if h >= remaining * (1.0 - 1e-12) {
-                h = remaining;
-            } else if h > 0.5 * remaining {
-                h = 0.5 * remaining;
-            }
-            if h < settings.min_step && h < remaining {
-                return Err(StepFailure::StepTooSmall { t: *t, h });
-            }
+            h = landing(h, remaining, *t, settings.min_step)?;
             let hd = h * D;
             if !self.newton.factor(hd) {
-                if !fresh_jac {
-                    self.newton.update_jacobian(sys, x);
-                    fresh_jac = true;
-                    continue;
+                if !self.newton.renew(sys, x, &mut fresh_jac) {
+                    self.h = 0.25 * h;
                 }
-                self.h = 0.25 * h;
                 continue;
             }
             // Stage 2 (trapezoidal rule to t + γh).
@@ -181,10 +170,7 @@ where
             let Some((k2, y3, psi3, rate)) = stage else {
                 self.newton.stats.rejected += 1;
                 // Newton failed: refresh the Jacobian first, then shrink the step.
-                if !fresh_jac {
-                    self.newton.update_jacobian(sys, x);
-                    fresh_jac = true;
-                } else {
+                if !self.newton.renew(sys, x, &mut fresh_jac) {
                     self.h = 0.25 * h;
                 }
                 continue;
@@ -215,15 +201,7 @@ where
             if h != remaining || factor < 1.0 {
                 self.h = h * factor;
             }
-            if rate > 0.3 {
-                self.newton.jac_valid = false;
-            }
-            if !self.newton.jac_valid && *t < t_end {
-                self.newton.update_jacobian(sys, x);
-                fresh_jac = true;
-            } else {
-                fresh_jac = false;
-            }
+            fresh_jac = self.newton.after_step(sys, x, rate, *t < t_end);
         }
         self.fsal = Some(k1);
         Ok(())
