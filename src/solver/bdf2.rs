@@ -233,25 +233,9 @@ where
 
 #[cfg(test)]
 mod tests {
+    use super::super::test_systems::{Oscillator, Stiff};
     use super::*;
     use nalgebra::{Const, Vector2};
-
-    /// Prothero–Robinson: x' = λ(x − sin t) + cos t, solution sin t for x(0) = 0.
-    struct Stiff {
-        lambda: f64,
-    }
-    impl OdeSystem<Const<2>> for Stiff {
-        fn rhs(&self, x: &Vector2<f64>) -> Vector2<f64> {
-            Vector2::new(self.lambda * (x[0] - x[1].sin()) + x[1].cos(), 1.0)
-        }
-    }
-    /// Harmonic oscillator x'' = −x.
-    struct Oscillator;
-    impl OdeSystem<Const<2>> for Oscillator {
-        fn rhs(&self, x: &Vector2<f64>) -> Vector2<f64> {
-            Vector2::new(x[1], -x[0])
-        }
-    }
 
     fn run<S: OdeSystem<Const<2>>>(sys: &S, x0: Vector2<f64>, t_end: f64, rtol: f64, comm: f64) -> (Vector2<f64>, Statistics) {
         let mut solver = Bdf2::new(Vector2::new(1.0, 1.0), 1e-4);

@@ -31,3 +31,29 @@ where
 {
     fn rhs(&self, x: &OVector<f64, D>) -> OVector<f64, D>;
 }
+
+/// Problems with known solutions for the integrators' tests.
+#[cfg(test)]
+mod test_systems {
+    use super::OdeSystem;
+    use nalgebra::{Const, Vector2};
+
+    /// Prothero–Robinson: x' = λ(x − sin t) + cos t, solution sin t for x(0) = 0; the
+    /// second component carries time, so the system is autonomous.
+    pub struct Stiff {
+        pub lambda: f64,
+    }
+    impl OdeSystem<Const<2>> for Stiff {
+        fn rhs(&self, x: &Vector2<f64>) -> Vector2<f64> {
+            Vector2::new(self.lambda * (x[0] - x[1].sin()) + x[1].cos(), 1.0)
+        }
+    }
+
+    /// The harmonic oscillator x'' = −x.
+    pub struct Oscillator;
+    impl OdeSystem<Const<2>> for Oscillator {
+        fn rhs(&self, x: &Vector2<f64>) -> Vector2<f64> {
+            Vector2::new(x[1], -x[0])
+        }
+    }
+}

@@ -210,26 +210,9 @@ where
 
 #[cfg(test)]
 mod tests {
+    use super::super::test_systems::{Oscillator, Stiff};
     use super::*;
     use nalgebra::{Const, Vector2};
-
-    /// Prothero–Robinson: x' = λ(x − sin t) + cos t, solution sin t for x(0) = 0.
-    struct Stiff {
-        lambda: f64,
-    }
-    struct Oscillator;
-    impl OdeSystem<Const<2>> for Oscillator {
-        fn rhs(&self, x: &Vector2<f64>) -> Vector2<f64> {
-            Vector2::new(x[1], -x[0])
-        }
-    }
-    impl OdeSystem<Const<2>> for Stiff {
-        fn rhs(&self, x: &Vector2<f64>) -> Vector2<f64> {
-            // The second component carries time, so the system is autonomous.
-            let t = x[1];
-            Vector2::new(self.lambda * (x[0] - t.sin()) + t.cos(), 1.0)
-        }
-    }
 
     fn run<S: OdeSystem<Const<2>>>(sys: &S, x0: Vector2<f64>, t_end: f64, rtol: f64, comm: f64) -> Vector2<f64> {
         let mut s = TrBdf2::new(Vector2::new(1.0, 1.0), 1e-3);
