@@ -784,12 +784,15 @@ impl Model for RailVehicle {
     fn update_outputs(&self, values: &mut Values) {
         let Some(d) = self.derived.as_ref() else { return };
         let inputs = self.inputs(values, d, &self.x);
+        // The outputs are those of the step's last evaluation, at the state it was made
+        // at (the last Newton iterate, within the tolerance of the state; serialized):
+        // with the same inputs that evaluation itself, with others one at the same
+        // state, so that an output changes with an input only where it depends on it.
         match &self.last {
-            // The step's evaluation, when it is of this state and these inputs: the
-            // outputs stay a function of them (no input seems to feed through).
-            Some((i, at, e)) if *i == inputs && *at == self.x => write_outputs(&self.refs, d, e, &inputs, &self.yq_means, values),
-            _ => {
-                if let Ok(e) = d.evaluate(&self.x, &inputs) {
+            Some((i, _, e)) if *i == inputs => write_outputs(&self.refs, d, e, &inputs, &self.yq_means, values),
+            last => {
+                let at = last.as_ref().map_or(&self.x, |(_, at, _)| at);
+                if let Ok(e) = d.evaluate(at, &inputs) {
                     write_outputs(&self.refs, d, &e, &inputs, &self.yq_means, values);
                 }
             }
