@@ -214,10 +214,8 @@ fn main() {
         Ok(v) => v.split(',').filter_map(|x| x.trim().parse().ok()).collect(),
         Err(_) => vec![2e-3, 1e-3],
     };
-    let pantographs: Vec<usize> = std::env::var("CATENARY_FMU_PANTOGRAPHS")
-        .ok()
-        .map(|v| v.split(',').filter_map(|x| x.trim().parse().ok()).collect())
-        .unwrap_or_else(|| vec![1, 2]);
+    let pantographs: Vec<usize> =
+        std::env::var("CATENARY_FMU_PANTOGRAPHS").ok().map(|v| v.split(',').filter_map(|x| x.trim().parse().ok()).collect()).unwrap_or_else(|| vec![1, 2]);
     for (&h, &count) in fmu_steps.iter().flat_map(|h| pantographs.iter().map(move |c| (h, c))) {
         let mut factors: Vec<f64> = (0..repeats).map(|_| fmu_run(h, 300.0, count)).collect();
         factors.sort_by(f64::total_cmp);

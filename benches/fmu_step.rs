@@ -105,9 +105,7 @@ fn heap_in_use() -> Option<usize> {
 /// A `/proc/self/status` field in kB (VmRSS, VmHWM, ...).
 fn proc_status_kb(field: &str) -> Option<u64> {
     let s = std::fs::read_to_string("/proc/self/status").ok()?;
-    s.lines()
-        .find(|l| l.starts_with(field) && l[field.len()..].starts_with(':'))
-        .and_then(|l| l[field.len() + 1..].split_whitespace().next()?.parse().ok())
+    s.lines().find(|l| l.starts_with(field) && l[field.len()..].starts_with(':')).and_then(|l| l[field.len() + 1..].split_whitespace().next()?.parse().ok())
 }
 
 // ---------------------------------------------------------------------------
@@ -148,14 +146,7 @@ fn status_name(s: Fmi2Status) -> &'static str {
 /// this reads the fixed args plus the first vararg. The extra argument is only
 /// dereferenced when the format is exactly `"%s"` (the railfmu FMU always logs
 /// `("%s", text)`); any other format is printed verbatim, unexpanded.
-type Fmi2CallbackLogger = unsafe extern "C" fn(
-    *mut c_void,
-    *const c_char,
-    Fmi2Status,
-    *const c_char,
-    *const c_char,
-    *const c_char,
-);
+type Fmi2CallbackLogger = unsafe extern "C" fn(*mut c_void, *const c_char, Fmi2Status, *const c_char, *const c_char, *const c_char);
 
 #[repr(C)]
 struct Fmi2CallbackFunctions {
@@ -193,18 +184,8 @@ unsafe extern "C" fn logger(
         return;
     }
     let fmt = cstr_or(message, "");
-    let text = if fmt == "%s" {
-        cstr_or(arg0, "(null)")
-    } else {
-        fmt
-    };
-    eprintln!(
-        "[fmu log] {} {} [{}]: {}",
-        cstr_or(instance_name, "?"),
-        status_name(status),
-        cstr_or(category, ""),
-        text
-    );
+    let text = if fmt == "%s" { cstr_or(arg0, "(null)") } else { fmt };
+    eprintln!("[fmu log] {} {} [{}]: {}", cstr_or(instance_name, "?"), status_name(status), cstr_or(category, ""), text);
 }
 
 /// Bytes live through `allocateMemory`. Each block carries a 16-byte header with
@@ -238,52 +219,22 @@ unsafe extern "C" fn free_memory(obj: *mut c_void) {
 /// The FMI functions used here, resolved with `dlsym`.
 struct Api {
     handle: *mut c_void,
-    instantiate: unsafe extern "C" fn(
-        *const c_char,
-        c_int,
-        *const c_char,
-        *const c_char,
-        *const Fmi2CallbackFunctions,
-        Fmi2Boolean,
-        Fmi2Boolean,
-    ) -> Fmi2Component,
+    instantiate:
+        unsafe extern "C" fn(*const c_char, c_int, *const c_char, *const c_char, *const Fmi2CallbackFunctions, Fmi2Boolean, Fmi2Boolean) -> Fmi2Component,
     free_instance: unsafe extern "C" fn(Fmi2Component),
-    setup_experiment: unsafe extern "C" fn(
-        Fmi2Component,
-        Fmi2Boolean,
-        c_double,
-        c_double,
-        Fmi2Boolean,
-        c_double,
-    ) -> Fmi2Status,
+    setup_experiment: unsafe extern "C" fn(Fmi2Component, Fmi2Boolean, c_double, c_double, Fmi2Boolean, c_double) -> Fmi2Status,
     enter_initialization_mode: unsafe extern "C" fn(Fmi2Component) -> Fmi2Status,
     exit_initialization_mode: unsafe extern "C" fn(Fmi2Component) -> Fmi2Status,
     terminate: unsafe extern "C" fn(Fmi2Component) -> Fmi2Status,
     do_step: unsafe extern "C" fn(Fmi2Component, c_double, c_double, Fmi2Boolean) -> Fmi2Status,
-    get_real: unsafe extern "C" fn(
-        Fmi2Component,
-        *const Fmi2ValueReference,
-        usize,
-        *mut c_double,
-    ) -> Fmi2Status,
-    set_real: unsafe extern "C" fn(
-        Fmi2Component,
-        *const Fmi2ValueReference,
-        usize,
-        *const c_double,
-    ) -> Fmi2Status,
-    set_string: unsafe extern "C" fn(
-        Fmi2Component,
-        *const Fmi2ValueReference,
-        usize,
-        *const *const c_char,
-    ) -> Fmi2Status,
+    get_real: unsafe extern "C" fn(Fmi2Component, *const Fmi2ValueReference, usize, *mut c_double) -> Fmi2Status,
+    set_real: unsafe extern "C" fn(Fmi2Component, *const Fmi2ValueReference, usize, *const c_double) -> Fmi2Status,
+    set_string: unsafe extern "C" fn(Fmi2Component, *const Fmi2ValueReference, usize, *const *const c_char) -> Fmi2Status,
     get_version: Option<unsafe extern "C" fn() -> *const c_char>,
     get_types_platform: Option<unsafe extern "C" fn() -> *const c_char>,
     get_fmu_state: Option<unsafe extern "C" fn(Fmi2Component, *mut Fmi2FmuState) -> Fmi2Status>,
     free_fmu_state: Option<unsafe extern "C" fn(Fmi2Component, *mut Fmi2FmuState) -> Fmi2Status>,
-    serialized_fmu_state_size:
-        Option<unsafe extern "C" fn(Fmi2Component, Fmi2FmuState, *mut usize) -> Fmi2Status>,
+    serialized_fmu_state_size: Option<unsafe extern "C" fn(Fmi2Component, Fmi2FmuState, *mut usize) -> Fmi2Status>,
     callbacks: &'static Fmi2CallbackFunctions,
 }
 
@@ -333,14 +284,13 @@ impl Api {
                 }
             }};
         }
-        let callbacks: &'static Fmi2CallbackFunctions =
-            Box::leak(Box::new(Fmi2CallbackFunctions {
-                logger: Some(logger),
-                allocate_memory: Some(allocate_memory),
-                free_memory: Some(free_memory),
-                step_finished: None,
-                component_environment: std::ptr::null_mut(),
-            }));
+        let callbacks: &'static Fmi2CallbackFunctions = Box::leak(Box::new(Fmi2CallbackFunctions {
+            logger: Some(logger),
+            allocate_memory: Some(allocate_memory),
+            free_memory: Some(free_memory),
+            step_finished: None,
+            component_environment: std::ptr::null_mut(),
+        }));
         Ok(Api {
             handle,
             instantiate: required!("fmi2Instantiate"),
@@ -394,25 +344,11 @@ impl<'a> Instance<'a> {
         let res = CString::new(md.resource_uri.as_str()).unwrap();
         // SAFETY: all strings are NUL-terminated and outlive the call; the callback
         // struct is 'static.
-        let c = unsafe {
-            (api.instantiate)(
-                name.as_ptr(),
-                FMI2_CO_SIMULATION,
-                guid.as_ptr(),
-                res.as_ptr(),
-                api.callbacks,
-                FMI2_FALSE,
-                FMI2_FALSE,
-            )
-        };
+        let c = unsafe { (api.instantiate)(name.as_ptr(), FMI2_CO_SIMULATION, guid.as_ptr(), res.as_ptr(), api.callbacks, FMI2_FALSE, FMI2_FALSE) };
         if c.is_null() {
             return Err("fmi2Instantiate returned NULL".into());
         }
-        Ok(Instance {
-            api,
-            c,
-            initialized: false,
-        })
+        Ok(Instance { api, c, initialized: false })
     }
 
     fn set_real(&self, what: &str, vr: Fmi2ValueReference, v: f64) -> Result<(), String> {
@@ -424,10 +360,7 @@ impl<'a> Instance<'a> {
     fn initialize(&mut self, sets: &[(&str, Fmi2ValueReference, f64)], strings: &[(&str, Fmi2ValueReference, &str)]) -> Result<(), String> {
         // SAFETY: live component.
         unsafe {
-            check(
-                "fmi2SetupExperiment",
-                (self.api.setup_experiment)(self.c, FMI2_TRUE, 1e-6, 0.0, FMI2_FALSE, 0.0),
-            )?;
+            check("fmi2SetupExperiment", (self.api.setup_experiment)(self.c, FMI2_TRUE, 1e-6, 0.0, FMI2_FALSE, 0.0))?;
             for &(name, vr, v) in sets {
                 self.set_real(&format!("fmi2SetReal({name} = {v})"), vr, v)?;
             }
@@ -436,14 +369,8 @@ impl<'a> Instance<'a> {
                 let ptr = text.as_ptr();
                 check(&format!("fmi2SetString({name} = {v})"), (self.api.set_string)(self.c, &vr, 1, &ptr))?;
             }
-            check(
-                "fmi2EnterInitializationMode",
-                (self.api.enter_initialization_mode)(self.c),
-            )?;
-            check(
-                "fmi2ExitInitializationMode",
-                (self.api.exit_initialization_mode)(self.c),
-            )?;
+            check("fmi2EnterInitializationMode", (self.api.enter_initialization_mode)(self.c))?;
+            check("fmi2ExitInitializationMode", (self.api.exit_initialization_mode)(self.c))?;
         }
         self.initialized = true;
         Ok(())
@@ -452,14 +379,8 @@ impl<'a> Instance<'a> {
     /// Size of the serialized FMU state, if the FMU supports it.
     fn serialized_state_size(&self) -> Result<usize, String> {
         let api = self.api;
-        let (Some(get), Some(size), Some(free_state)) = (
-            api.get_fmu_state,
-            api.serialized_fmu_state_size,
-            api.free_fmu_state,
-        ) else {
-            return Err(
-                "fmi2GetFMUstate/fmi2SerializedFMUstateSize/fmi2FreeFMUstate not exported".into(),
-            );
+        let (Some(get), Some(size), Some(free_state)) = (api.get_fmu_state, api.serialized_fmu_state_size, api.free_fmu_state) else {
+            return Err("fmi2GetFMUstate/fmi2SerializedFMUstateSize/fmi2FreeFMUstate not exported".into());
         };
         let mut state: Fmi2FmuState = std::ptr::null_mut();
         let mut n = 0usize;
@@ -534,16 +455,12 @@ fn xml_attr(tag: &str, attr: &str) -> Option<String> {
     rest = rest.trim_start_matches(|c: char| !c.is_ascii_whitespace() && c != '>' && c != '/');
     loop {
         rest = rest.trim_start();
-        let name_end =
-            rest.find(|c: char| c == '=' || c.is_ascii_whitespace() || c == '>' || c == '/')?;
+        let name_end = rest.find(|c: char| c == '=' || c.is_ascii_whitespace() || c == '>' || c == '/')?;
         let name = &rest[..name_end];
         if name.is_empty() {
             return None; // reached `>` or `/>`
         }
-        rest = rest[name_end..]
-            .trim_start()
-            .strip_prefix('=')?
-            .trim_start();
+        rest = rest[name_end..].trim_start().strip_prefix('=')?.trim_start();
         let quote = rest.chars().next()?;
         if quote != '"' && quote != '\'' {
             return None;
@@ -552,13 +469,7 @@ fn xml_attr(tag: &str, attr: &str) -> Option<String> {
         let raw = &rest[1..1 + end];
         rest = &rest[end + 2..];
         if name == attr {
-            return Some(
-                raw.replace("&lt;", "<")
-                    .replace("&gt;", ">")
-                    .replace("&quot;", "\"")
-                    .replace("&apos;", "'")
-                    .replace("&amp;", "&"),
-            );
+            return Some(raw.replace("&lt;", "<").replace("&gt;", ">").replace("&quot;", "\"").replace("&apos;", "'").replace("&amp;", "&"));
         }
     }
 }
@@ -579,13 +490,11 @@ fn start_tag<'a>(xml: &'a str, name: &str) -> Option<&'a str> {
 }
 
 fn parse_model_description(xml: &str, resources: &Path) -> Result<ModelDescription, String> {
-    let root = start_tag(xml, "fmiModelDescription")
-        .ok_or("modelDescription.xml has no <fmiModelDescription> element")?;
+    let root = start_tag(xml, "fmiModelDescription").ok_or("modelDescription.xml has no <fmiModelDescription> element")?;
     let guid = xml_attr(root, "guid").ok_or("no guid attribute on <fmiModelDescription>")?;
     let fmi_version = xml_attr(root, "fmiVersion").unwrap_or_default();
     let cs = start_tag(xml, "CoSimulation").ok_or("modelDescription.xml has no <CoSimulation>")?;
-    let model_identifier =
-        xml_attr(cs, "modelIdentifier").ok_or("no modelIdentifier on <CoSimulation>")?;
+    let model_identifier = xml_attr(cs, "modelIdentifier").ok_or("no modelIdentifier on <CoSimulation>")?;
     let flag = |a: &str| xml_attr(cs, a).is_some_and(|v| v == "true");
 
     let mut variables = Vec::new();
@@ -603,20 +512,9 @@ fn parse_model_description(xml: &str, resources: &Path) -> Result<ModelDescripti
             &rest[tag.len()..end]
         };
         if let (Some(name), Some(vr)) = (xml_attr(tag, "name"), xml_attr(tag, "valueReference")) {
-            let vr = vr
-                .trim()
-                .parse()
-                .map_err(|_| format!("bad valueReference {vr:?} for {name}"))?;
-            let start = ["Real", "Integer", "Boolean", "String", "Enumeration"]
-                .iter()
-                .find_map(|t| start_tag(body, t))
-                .and_then(|t| xml_attr(t, "start"));
-            variables.push(ScalarVariable {
-                name,
-                vr,
-                causality: xml_attr(tag, "causality").unwrap_or_else(|| "local".into()),
-                start,
-            });
+            let vr = vr.trim().parse().map_err(|_| format!("bad valueReference {vr:?} for {name}"))?;
+            let start = ["Real", "Integer", "Boolean", "String", "Enumeration"].iter().find_map(|t| start_tag(body, t)).and_then(|t| xml_attr(t, "start"));
+            variables.push(ScalarVariable { name, vr, causality: xml_attr(tag, "causality").unwrap_or_else(|| "local".into()), start });
         }
         rest = &rest[tag.len()..];
     }
@@ -651,10 +549,8 @@ fn unpack(fmu: &Path, dir: &Path) -> Result<(), String> {
     let _ = std::fs::remove_dir_all(dir);
     std::fs::create_dir_all(dir).map_err(|e| format!("create {}: {e}", dir.display()))?;
     let f = std::fs::File::open(fmu).map_err(|e| format!("open {}: {e}", fmu.display()))?;
-    let mut zip =
-        zip::ZipArchive::new(f).map_err(|e| format!("{} is not a zip: {e}", fmu.display()))?;
-    zip.extract(dir)
-        .map_err(|e| format!("unzip {}: {e}", fmu.display()))
+    let mut zip = zip::ZipArchive::new(f).map_err(|e| format!("{} is not a zip: {e}", fmu.display()))?;
+    zip.extract(dir).map_err(|e| format!("unzip {}: {e}", fmu.display()))
 }
 
 // ---------------------------------------------------------------------------
@@ -691,13 +587,8 @@ fn run_once(
     speed: Option<(Fmi2ValueReference, f64)>,
     sim_seconds: f64,
 ) -> Result<Run, String> {
-    let sets: Vec<(&str, Fmi2ValueReference, f64)> = sc
-        .sets
-        .iter()
-        .map(|&(n, v)| (n, md.var(n).expect("checked by caller").vr, v))
-        .collect();
-    let strings: Vec<(&str, Fmi2ValueReference, &str)> =
-        sc.strings.iter().map(|&(n, v)| (n, md.var(n).expect("checked by caller").vr, v)).collect();
+    let sets: Vec<(&str, Fmi2ValueReference, f64)> = sc.sets.iter().map(|&(n, v)| (n, md.var(n).expect("checked by caller").vr, v)).collect();
+    let strings: Vec<(&str, Fmi2ValueReference, &str)> = sc.strings.iter().map(|&(n, v)| (n, md.var(n).expect("checked by caller").vr, v)).collect();
     let t0 = Instant::now();
     let mut inst = Instance::new(api, md, "wheelset_bench")?;
     inst.initialize(&sets, &strings)?;
@@ -716,29 +607,16 @@ fn run_once(
                 // As a master with a connected input would: set it every step.
                 let s = set_real(c, &vr_speed, 1, &v);
                 if s > FMI2_WARNING {
-                    return Err(format!(
-                        "fmi2SetReal(speed) at t = {t} s returned {}",
-                        status_name(s)
-                    ));
+                    return Err(format!("fmi2SetReal(speed) at t = {t} s returned {}", status_name(s)));
                 }
             }
             let s = do_step(c, t, STEP, FMI2_TRUE);
             if s > FMI2_WARNING {
-                return Err(format!(
-                    "fmi2DoStep at t = {t:.3} s returned {}",
-                    status_name(s)
-                ));
+                return Err(format!("fmi2DoStep at t = {t:.3} s returned {}", status_name(s)));
             }
-            let s = if sc.io {
-                get_real(c, &vr_y, 1, &mut y)
-            } else {
-                FMI2_OK
-            };
+            let s = if sc.io { get_real(c, &vr_y, 1, &mut y) } else { FMI2_OK };
             if s > FMI2_WARNING {
-                return Err(format!(
-                    "fmi2GetReal(wheelset[1].y) at t = {t} s returned {}",
-                    status_name(s)
-                ));
+                return Err(format!("fmi2GetReal(wheelset[1].y) at t = {t} s returned {}", status_name(s)));
             }
         }
         y_max_abs = y_max_abs.max(black_box(y).abs());
@@ -746,21 +624,13 @@ fn run_once(
     let wall_s = t0.elapsed().as_secs_f64();
     if !sc.io {
         // SAFETY: as above.
-        check("fmi2GetReal(wheelset[1].y)", unsafe {
-            get_real(c, &vr_y, 1, &mut y)
-        })?;
+        check("fmi2GetReal(wheelset[1].y)", unsafe { get_real(c, &vr_y, 1, &mut y) })?;
         y_max_abs = y.abs();
     }
     if !y.is_finite() {
         return Err(format!("wheelset[1].y is {y} at the end of the run"));
     }
-    Ok(Run {
-        wall_s,
-        init_s,
-        steps,
-        y_final: y,
-        y_max_abs,
-    })
+    Ok(Run { wall_s, init_s, steps, y_final: y, y_max_abs })
 }
 
 struct Memory {
@@ -785,9 +655,7 @@ fn measure_memory(api: &Api, md: &ModelDescription, n: usize) -> Result<Memory, 
         let mut inst = Instance::new(api, md, &format!("wheelset_{i}"))?;
         inst.initialize(&[], &[])?;
         // SAFETY: live, initialized component.
-        check("fmi2DoStep", unsafe {
-            (api.do_step)(inst.c, 0.0, STEP, FMI2_TRUE)
-        })?;
+        check("fmi2DoStep", unsafe { (api.do_step)(inst.c, 0.0, STEP, FMI2_TRUE) })?;
         instances.push(inst);
         if i == 0 {
             rss_first_kb = rss()?;
@@ -798,16 +666,7 @@ fn measure_memory(api: &Api, md: &ModelDescription, n: usize) -> Result<Memory, 
     let cb_bytes = CB_LIVE_BYTES.load(Ordering::Relaxed) - cb_before;
     let state_size = instances[0].serialized_state_size();
     drop(instances);
-    Ok(Memory {
-        n,
-        rss_before_kb,
-        rss_first_kb,
-        rss_after_kb,
-        heap_before,
-        heap_after,
-        cb_bytes,
-        state_size,
-    })
+    Ok(Memory { n, rss_before_kb, rss_first_kb, rss_after_kb, heap_before, heap_after, cb_bytes, state_size })
 }
 
 fn median(v: &mut [f64]) -> f64 {
@@ -843,40 +702,27 @@ fn main() {
 }
 
 fn bench() -> Result<(), String> {
-    let fmu = std::env::var_os("RAILFMU_FMU")
-        .map(PathBuf::from)
-        .unwrap_or_else(|| Path::new(env!("CARGO_MANIFEST_DIR")).join("target/fmu/Wheelset.fmu"));
+    let fmu = std::env::var_os("RAILFMU_FMU").map(PathBuf::from).unwrap_or_else(|| Path::new(env!("CARGO_MANIFEST_DIR")).join("target/fmu/Wheelset.fmu"));
     let sim_seconds: f64 = env_parse("RAILFMU_BENCH_SECONDS", 60.0);
     let repeats: usize = env_parse("RAILFMU_BENCH_REPEATS", 3usize).max(1);
     let n_inst: usize = env_parse("RAILFMU_BENCH_INSTANCES", 100usize).max(1);
     if !sim_seconds.is_finite() || sim_seconds <= 0.0 {
-        return Err(format!(
-            "RAILFMU_BENCH_SECONDS must be > 0, got {sim_seconds}"
-        ));
+        return Err(format!("RAILFMU_BENCH_SECONDS must be > 0, got {sim_seconds}"));
     }
 
     if !fmu.is_file() {
-        println!(
-            "fmu_step: no FMU at {} -- build it with `cargo xtask fmu` or set RAILFMU_FMU. Nothing measured.",
-            fmu.display()
-        );
+        println!("fmu_step: no FMU at {} -- build it with `cargo xtask fmu` or set RAILFMU_FMU. Nothing measured.", fmu.display());
         return Ok(());
     }
 
     let dir = TempDir(std::env::temp_dir().join(format!("railfmu-bench-{}", std::process::id())));
     unpack(&fmu, &dir.0)?;
-    let xml = std::fs::read_to_string(dir.0.join("modelDescription.xml"))
-        .map_err(|e| format!("read modelDescription.xml: {e}"))?;
+    let xml = std::fs::read_to_string(dir.0.join("modelDescription.xml")).map_err(|e| format!("read modelDescription.xml: {e}"))?;
     let md = parse_model_description(&xml, &dir.0.join("resources"))?;
-    let so = dir
-        .0
-        .join("binaries/linux64")
-        .join(format!("{}.so", md.model_identifier));
+    let so = dir.0.join("binaries/linux64").join(format!("{}.so", md.model_identifier));
     let so_size = std::fs::metadata(&so).map(|m| m.len()).unwrap_or(0);
 
-    let var_y = md
-        .var("wheelset[1].y")
-        .ok_or("no variable `wheelset[1].y` in modelDescription.xml")?;
+    let var_y = md.var("wheelset[1].y").ok_or("no variable `wheelset[1].y` in modelDescription.xml")?;
     let vr_y = var_y.vr;
     let var_speed = md.var("speed");
     let default_speed = var_speed.and_then(|v| v.start.as_deref()?.parse::<f64>().ok());
@@ -886,20 +732,12 @@ fn bench() -> Result<(), String> {
     let rss_post_load = proc_status_kb("VmRSS").unwrap_or(0);
 
     // SAFETY: both return static NUL-terminated strings.
-    let version = api
-        .get_version
-        .map(|f| unsafe { cstr_or(f(), "?").into_owned() });
-    let platform = api
-        .get_types_platform
-        .map(|f| unsafe { cstr_or(f(), "?").into_owned() });
+    let version = api.get_version.map(|f| unsafe { cstr_or(f(), "?").into_owned() });
+    let platform = api.get_types_platform.map(|f| unsafe { cstr_or(f(), "?").into_owned() });
 
     println!("railfmu FMU step benchmark (single-threaded, not pinned)");
     println!("  FMU            {}", fmu.display());
-    println!(
-        "  binary         {} ({:.1} kB)",
-        so.display(),
-        so_size as f64 / 1e3
-    );
+    println!("  binary         {} ({:.1} kB)", so.display(), so_size as f64 / 1e3);
     println!(
         "  fmiVersion     {} (fmi2GetVersion: {}, types platform: {})",
         md.fmi_version,
@@ -912,27 +750,12 @@ fn bench() -> Result<(), String> {
         "  variables      {} (wheelset[1].y vr={}, speed {}, init.y {})",
         md.variables.len(),
         vr_y,
-        var_speed.map_or("absent".to_string(), |v| format!(
-            "vr={} {} start={}",
-            v.vr,
-            v.causality,
-            v.start.as_deref().unwrap_or("-")
-        )),
-        md.var("init.y").map_or("absent".to_string(), |v| format!(
-            "vr={} {} start={}",
-            v.vr,
-            v.causality,
-            v.start.as_deref().unwrap_or("-")
-        )),
+        var_speed.map_or("absent".to_string(), |v| format!("vr={} {} start={}", v.vr, v.causality, v.start.as_deref().unwrap_or("-"))),
+        md.var("init.y").map_or("absent".to_string(), |v| format!("vr={} {} start={}", v.vr, v.causality, v.start.as_deref().unwrap_or("-"))),
     );
-    println!(
-        "  run            {sim_seconds} s simulated per run, communication step {} ms, {repeats} runs per scenario",
-        STEP * 1e3
-    );
+    println!("  run            {sim_seconds} s simulated per run, communication step {} ms, {repeats} runs per scenario", STEP * 1e3);
     println!("  loop           fmi2SetReal(speed) + fmi2DoStep(t, 1 ms) + fmi2GetReal(wheelset[1].y) per step");
-    println!(
-        "                 (\"bare step\": fmi2DoStep only; its max |y| column is the final |y|)"
-    );
+    println!("                 (\"bare step\": fmi2DoStep only; its max |y| column is the final |y|)");
     println!();
 
     // ---- memory first, in a fresh heap (freed memory from earlier runs would be
@@ -947,30 +770,10 @@ fn bench() -> Result<(), String> {
             sets: vec![("init.y", 0.003)],
             io: true,
         },
-        Scenario {
-            label: "defaults (30 m/s)",
-            strings: vec![],
-            sets: vec![],
-            io: true,
-        },
-        Scenario {
-            label: "speed 5 m/s",
-            strings: vec![],
-            sets: vec![("speed", 5.0)],
-            io: true,
-        },
-        Scenario {
-            label: "init.y = 3 mm, 30 m/s",
-            strings: vec![],
-            sets: vec![("init.y", 0.003)],
-            io: true,
-        },
-        Scenario {
-            label: "init.y = 3 mm, bare step",
-            strings: vec![],
-            sets: vec![("init.y", 0.003)],
-            io: false,
-        },
+        Scenario { label: "defaults (30 m/s)", strings: vec![], sets: vec![], io: true },
+        Scenario { label: "speed 5 m/s", strings: vec![], sets: vec![("speed", 5.0)], io: true },
+        Scenario { label: "init.y = 3 mm, 30 m/s", strings: vec![], sets: vec![("init.y", 0.003)], io: true },
+        Scenario { label: "init.y = 3 mm, bare step", strings: vec![], sets: vec![("init.y", 0.003)], io: false },
     ];
     if let Ok(method) = std::env::var("RAILFMU_BENCH_METHOD") {
         let method: &'static str = Box::leak(method.into_boxed_str());
@@ -986,22 +789,10 @@ fn bench() -> Result<(), String> {
     let mut rows = Vec::new();
     for sc in &scenarios {
         if let Some(missing) = sc.sets.iter().map(|(n, _)| n).chain(sc.strings.iter().map(|(n, _)| n)).find(|n| md.var(n).is_none()).map(|n| (*n, 0.0)) {
-            rows.push(Row {
-                label: sc.label,
-                result: Err(format!(
-                    "variable `{}` not in modelDescription.xml",
-                    missing.0
-                )),
-                skipped: true,
-            });
+            rows.push(Row { label: sc.label, result: Err(format!("variable `{}` not in modelDescription.xml", missing.0)), skipped: true });
             continue;
         }
-        let speed_value = sc
-            .sets
-            .iter()
-            .find(|(n, _)| *n == "speed")
-            .map(|&(_, v)| v)
-            .or(default_speed);
+        let speed_value = sc.sets.iter().find(|(n, _)| *n == "speed").map(|&(_, v)| v).or(default_speed);
         let speed = var_speed.zip(speed_value).map(|(v, s)| (v.vr, s));
         let mut runs = Vec::new();
         let mut err = None;
@@ -1017,41 +808,21 @@ fn bench() -> Result<(), String> {
         let result = match err {
             Some(e) => Err(e),
             None => {
-                let mut rtf: Vec<f64> = runs
-                    .iter()
-                    .map(|r| r.steps as f64 * STEP / r.wall_s)
-                    .collect();
+                let mut rtf: Vec<f64> = runs.iter().map(|r| r.steps as f64 * STEP / r.wall_s).collect();
                 let best = rtf.iter().cloned().fold(0.0, f64::max);
                 let med = median(&mut rtf);
                 Ok((runs, best, med))
             }
         };
-        rows.push(Row {
-            label: sc.label,
-            result,
-            skipped: false,
-        });
+        rows.push(Row { label: sc.label, result, skipped: false });
     }
 
     // ---- report ----
     println!(
         "{:<24} {:>8} {:>9} {:>9} {:>10} {:>10} {:>9} {:>9} {:>8} {:>11} {:>11}",
-        "scenario",
-        "sim [s]",
-        "wall best",
-        "wall med",
-        "RTF best",
-        "RTF med",
-        "µs/step",
-        "µs/step",
-        "init",
-        "y end",
-        "max |y|"
+        "scenario", "sim [s]", "wall best", "wall med", "RTF best", "RTF med", "µs/step", "µs/step", "init", "y end", "max |y|"
     );
-    println!(
-        "{:<24} {:>8} {:>9} {:>9} {:>10} {:>10} {:>9} {:>9} {:>8} {:>11} {:>11}",
-        "", "", "[s]", "[s]", "", "", "best", "med", "[ms]", "[mm]", "[mm]"
-    );
+    println!("{:<24} {:>8} {:>9} {:>9} {:>10} {:>10} {:>9} {:>9} {:>8} {:>11} {:>11}", "", "", "[s]", "[s]", "", "", "best", "med", "[ms]", "[mm]", "[mm]");
     let mut all_rtf_ok = true;
     let mut any_failed = false;
     for row in &rows {
@@ -1091,10 +862,7 @@ fn bench() -> Result<(), String> {
     let kb = |x: u64| x as f64;
     let per_inst_kb = (kb(mem.rss_after_kb) - kb(mem.rss_before_kb)) / mem.n as f64;
     let per_inst_bytes = per_inst_kb * 1024.0;
-    println!(
-        "memory ({} instances, each instantiated, initialized and stepped once):",
-        mem.n
-    );
+    println!("memory ({} instances, each instantiated, initialized and stepped once):", mem.n);
     println!(
         "  VmRSS   loading the .so: {:+} kB; before instances {} kB, after first {} kB, after all {} kB",
         rss_post_load as i64 - rss_pre_load as i64,
@@ -1109,21 +877,12 @@ fn bench() -> Result<(), String> {
         mem.rss_first_kb as i64 - mem.rss_before_kb as i64
     );
     match (mem.heap_before, mem.heap_after) {
-        (Some(a), Some(b)) => println!(
-            "  malloc  heap in use per instance (mallinfo2): {:.1} kB",
-            (b as f64 - a as f64) / mem.n as f64 / 1024.0
-        ),
+        (Some(a), Some(b)) => println!("  malloc  heap in use per instance (mallinfo2): {:.1} kB", (b as f64 - a as f64) / mem.n as f64 / 1024.0),
         _ => println!("  malloc  heap in use per instance: n/a (no mallinfo2)"),
     }
-    println!(
-        "  via allocateMemory callback per instance: {:.1} kB",
-        mem.cb_bytes as f64 / mem.n as f64 / 1024.0
-    );
+    println!("  via allocateMemory callback per instance: {:.1} kB", mem.cb_bytes as f64 / mem.n as f64 / 1024.0);
     match &mem.state_size {
-        Ok(n) => println!(
-            "  serialized FMU state: {n} bytes (canGetAndSetFMUstate={}, canSerializeFMUstate={})",
-            md.can_get_set_state, md.can_serialize_state
-        ),
+        Ok(n) => println!("  serialized FMU state: {n} bytes (canGetAndSetFMUstate={}, canSerializeFMUstate={})", md.can_get_set_state, md.can_serialize_state),
         Err(e) => println!("  serialized FMU state: n/a ({e})"),
     }
     if let Some(hwm) = proc_status_kb("VmHWM") {
@@ -1138,7 +897,13 @@ fn bench() -> Result<(), String> {
     let mem_ok = per_inst_bytes < MEM_TARGET_BYTES;
     println!(
         "targets: median RTF >= {RTF_TARGET:.0} in every scenario: {}; memory per instance < 5 MB: {} ({:.2} MB)",
-        if any_failed { "ERROR" } else if all_rtf_ok { "yes" } else { "no" },
+        if any_failed {
+            "ERROR"
+        } else if all_rtf_ok {
+            "yes"
+        } else {
+            "no"
+        },
         if mem_ok { "yes" } else { "no" },
         per_inst_bytes / 1e6
     );

@@ -52,9 +52,21 @@ fn run(label: &str, settings: &[(&str, Value)], seconds: f64, step: f64) {
     }
     let wall = t1.elapsed().as_secs_f64();
     let work = model.solver_statistics().map_or(String::new(), |s| {
-        format!("  per step: {:.2} evaluations, {:.2} internal steps, {} rejected, {} Jacobians", s.evaluations as f64 / n as f64, s.steps as f64 / n as f64, s.rejected, s.jacobians)
+        format!(
+            "  per step: {:.2} evaluations, {:.2} internal steps, {} rejected, {} Jacobians",
+            s.evaluations as f64 / n as f64,
+            s.steps as f64 / n as f64,
+            s.rejected,
+            s.jacobians
+        )
     });
-    println!("{label:<44} {seconds:>6.1} s  wall {wall:>7.3} s  RTF {:>7.1}  {:>7.1} µs/step  init {:>6.0} ms  max |y1| {:.3} mm{work}", seconds / wall, wall / n as f64 * 1e6, init * 1e3, max_y * 1e3);
+    println!(
+        "{label:<44} {seconds:>6.1} s  wall {wall:>7.3} s  RTF {:>7.1}  {:>7.1} µs/step  init {:>6.0} ms  max |y1| {:.3} mm{work}",
+        seconds / wall,
+        wall / n as f64 * 1e6,
+        init * 1e3,
+        max_y * 1e3
+    );
 }
 
 /// The cost of one evaluation of the vehicle's equations (the integrator's unit of work).
@@ -107,7 +119,11 @@ fn memory() {
         kept.push((m, values));
     }
     let after = rss_kb();
-    println!("memory: {:.1} MB per instance (VmRSS over {n} instances, each after 0.2 s at 1 ms); model state {:.1} kB", (after - before) / n as f64 / 1024.0, state as f64 / 1024.0);
+    println!(
+        "memory: {:.1} MB per instance (VmRSS over {n} instances, each after 0.2 s at 1 ms); model state {:.1} kB",
+        (after - before) / n as f64 / 1024.0,
+        state as f64 / 1024.0
+    );
 }
 
 fn main() {
@@ -126,7 +142,12 @@ fn main() {
     run("  init.y = 3 mm", &[("init.y", Value::Real(0.003))], seconds, 1e-3);
     run("  linear creep, init.y = 3 mm", &[("init.y", Value::Real(0.003)), ("creep.law", s("linear"))], seconds, 1e-3);
     run("  FASTSIM, init.y = 3 mm", &[("init.y", Value::Real(0.003)), ("creep.law", s("fastsim"))], seconds, 1e-3);
-    run("  R = 1200 m, h = 150 mm, 40 m/s", &[("track.radius", Value::Real(1200.0)), ("track.superelevation", Value::Real(0.15)), ("speed", Value::Real(40.0))], seconds, 1e-3);
+    run(
+        "  R = 1200 m, h = 150 mm, 40 m/s",
+        &[("track.radius", Value::Real(1200.0)), ("track.superelevation", Value::Real(0.15)), ("speed", Value::Real(40.0))],
+        seconds,
+        1e-3,
+    );
     run("  ECF, init.y = 3 mm", &[("init.y", Value::Real(0.003)), ("contact.formulation", s("ECF"))], seconds, 1e-3);
     run("  ECF-online, init.y = 3 mm", &[("init.y", Value::Real(0.003)), ("contact.formulation", s("ECF-online"))], seconds, 1e-3);
     run("  augmented, init.y = 3 mm", &[("init.y", Value::Real(0.003)), ("formulation", s("augmented"))], seconds, 1e-3);

@@ -85,9 +85,7 @@ pub fn contact(args: &[String]) -> Result<String, String> {
     let ys = range(value(args, "--y").unwrap_or("-0.012:0.012:0.0005"), "--y")?;
     let load = number(args, "--load", None)?;
     let options = SearchOptions::default();
-    let mut out = String::from(
-        "y,roll,left_r,right_r,dr,left_angle,right_angle,left_ywheel,right_ywheel,left_yrail,right_yrail,left_points,right_points",
-    );
+    let mut out = String::from("y,roll,left_r,right_r,dr,left_angle,right_angle,left_ywheel,right_ywheel,left_yrail,right_yrail,left_points,right_points");
     let loaded = match load {
         Some(n) => {
             if !(n > 0.0) {
@@ -237,11 +235,7 @@ pub fn catenary(args: &[String]) -> Result<String, String> {
     use crate::catenary::mesh::{dof, Z};
     // The line file: the first argument that is neither a flag nor a flag's value.
     let flags_with_value = ["--preset", "--presag", "--element-length", "--spans", "--span"];
-    let file = args
-        .iter()
-        .enumerate()
-        .find(|(i, a)| !a.starts_with("--") && (*i == 0 || !flags_with_value.contains(&args[i - 1].as_str())))
-        .map(|(_, a)| a);
+    let file = args.iter().enumerate().find(|(i, a)| !a.starts_with("--") && (*i == 0 || !flags_with_value.contains(&args[i - 1].as_str()))).map(|(_, a)| a);
     let mut design = match (file, value(args, "--preset")) {
         (Some(_), Some(_)) => return Err("give a line file or --preset, not both".into()),
         (Some(f), None) => CatenaryDesign::read(Path::new(f))?,
@@ -320,11 +314,9 @@ pub fn catenary(args: &[String]) -> Result<String, String> {
     for (i, (x, s)) in design.support_positions().iter().zip(&design.supports).enumerate() {
         // Inner support i is the (i − 1)-th steady arm and messenger support.
         let forces = match i.checked_sub(1).filter(|&k| k < layout.steady_arms.len()) {
-            Some(k) => format!(
-                "steady arm {:.1} N, messenger support {:.1} N",
-                spring_forces[layout.steady_arms[k]],
-                spring_forces[layout.messenger_supports[k]]
-            ),
+            Some(k) => {
+                format!("steady arm {:.1} N, messenger support {:.1} N", spring_forces[layout.steady_arms[k]], spring_forces[layout.messenger_supports[k]])
+            }
             None => "anchor".into(),
         };
         let _ = writeln!(
@@ -340,16 +332,7 @@ pub fn catenary(args: &[String]) -> Result<String, String> {
     out.push_str("x,span,length,force,contact_wire_z,messenger_z\n");
     for (i, d) in mesh.droppers.iter().enumerate() {
         let span = design.span_at(d.x).map_or(0, |(k, _)| k + 1);
-        let _ = writeln!(
-            out,
-            "{},{},{:.6},{:.3},{:.6},{:.6}",
-            d.x,
-            span,
-            d.length,
-            forces[i],
-            q[dof(d.contact, Z)],
-            q[dof(d.messenger, Z)]
-        );
+        let _ = writeln!(out, "{},{},{:.6},{:.3},{:.6},{:.6}", d.x, span, d.length, forces[i], q[dof(d.contact, Z)], q[dof(d.messenger, Z)]);
     }
     Ok(out)
 }

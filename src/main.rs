@@ -72,9 +72,7 @@ fn run(args: &[String]) -> Result<(), String> {
             let layout = railfmu::track::Layout::read(std::path::Path::new(file))?;
             let end = layout.end();
             let track = railfmu::track::Preprocessor::new(layout, rail_distance, end, ds.min(1.0))?;
-            let mut out = String::from(
-                "s,x,y,z,yaw,pitch,roll,curvature,superelevation,grade,left_x,left_y,left_z,right_x,right_y,right_z\n",
-            );
+            let mut out = String::from("s,x,y,z,yaw,pitch,roll,curvature,superelevation,grade,left_x,left_y,left_z,right_x,right_y,right_z\n");
             let (start, end) = track.range();
             let n = ((end - start) / ds + 1e-9).floor() as usize;
             let mut cursor = railfmu::track::TrackCursor::default();
@@ -82,8 +80,22 @@ fn run(args: &[String]) -> Result<(), String> {
                 let p = track.at_with(&mut cursor, start + k as f64 * ds);
                 let (l, r) = track.rails(&p, gauge);
                 let v = [
-                    p.s, p.position.x, p.position.y, p.position.z, p.yaw, p.pitch, p.roll, p.curvature,
-                    p.superelevation, p.grade, l.x, l.y, l.z, r.x, r.y, r.z,
+                    p.s,
+                    p.position.x,
+                    p.position.y,
+                    p.position.z,
+                    p.yaw,
+                    p.pitch,
+                    p.roll,
+                    p.curvature,
+                    p.superelevation,
+                    p.grade,
+                    l.x,
+                    l.y,
+                    l.z,
+                    r.x,
+                    r.y,
+                    r.z,
                 ];
                 // `+ 0.0` prints −0 as 0.
                 out += &v.iter().map(|x| format!("{}", x + 0.0)).collect::<Vec<_>>().join(",");
@@ -94,10 +106,7 @@ fn run(args: &[String]) -> Result<(), String> {
         }
         Some("variables") => {
             let name = args.get(1).ok_or("variables needs a model name")?;
-            let info = railfmu::models::all()
-                .into_iter()
-                .find(|i| i.identifier == name)
-                .ok_or_else(|| format!("no model named {name}"))?;
+            let info = railfmu::models::all().into_iter().find(|i| i.identifier == name).ok_or_else(|| format!("no model named {name}"))?;
             print!("{}", railfmu::package::variable_table_markdown(&info));
             Ok(())
         }

@@ -99,10 +99,7 @@ pub fn write_fmu(info: &ModelInfo, binary: &Path, out: &Path) -> Result<PathBuf,
     add("modelDescription.xml", model_description(info).as_bytes(), opts)?;
     add(&format!("binaries/linux64/{}.so", info.identifier), &so, exec)?;
     add("documentation/index.html", documentation_html(info).as_bytes(), opts)?;
-    let readme = format!(
-        "Run-time data of the {} model. railfmu resolves file names given in its String parameters against this folder.\n",
-        info.identifier
-    );
+    let readme = format!("Run-time data of the {} model. railfmu resolves file names given in its String parameters against this folder.\n", info.identifier);
     add("resources/README.txt", readme.as_bytes(), opts)?;
     for (name, content) in &info.resources {
         add(&format!("resources/{name}"), content.as_bytes(), opts)?;

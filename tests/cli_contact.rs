@@ -9,8 +9,20 @@ fn run(args: &[&str]) -> (bool, String, String) {
 }
 
 const STANDARD: [&str; 14] = [
-    "--wheel", "S1002", "--rail", "UIC60", "--inclination", "0.025", "--gauge", "1.435", "--gauge-height", "0.014",
-    "--flange-back", "1.360", "--radius", "0.46",
+    "--wheel",
+    "S1002",
+    "--rail",
+    "UIC60",
+    "--inclination",
+    "0.025",
+    "--gauge",
+    "1.435",
+    "--gauge-height",
+    "0.014",
+    "--flange-back",
+    "1.360",
+    "--radius",
+    "0.46",
 ];
 
 fn table(out: &str) -> (Vec<String>, Vec<Vec<f64>>) {
@@ -34,10 +46,7 @@ fn contact_geometry_of_s1002_on_uic60() {
     let (ok, out, err) = run(&args);
     assert!(ok, "{err}");
     let (header, rows) = table(&out);
-    assert_eq!(
-        header.join(","),
-        "y,roll,left_r,right_r,dr,left_angle,right_angle,left_ywheel,right_ywheel,left_yrail,right_yrail,left_points,right_points"
-    );
+    assert_eq!(header.join(","), "y,roll,left_r,right_r,dr,left_angle,right_angle,left_ywheel,right_ywheel,left_yrail,right_yrail,left_points,right_points");
     assert_eq!(rows.len(), 49);
     for (row, mirror) in rows.iter().zip(rows.iter().rev()) {
         // y positive to the left: the left wheel rolls on the larger radius; Δr = r_L − r_R

@@ -17,10 +17,7 @@ fn prints_the_geometry_of_a_curve() {
     let (ok, out, err) = run(&["track", file.to_str().unwrap(), "--ds", "0.5", "--gauge", "1.5"]);
     assert!(ok, "{err}");
     let mut lines = out.lines();
-    assert_eq!(
-        lines.next().unwrap(),
-        "s,x,y,z,yaw,pitch,roll,curvature,superelevation,grade,left_x,left_y,left_z,right_x,right_y,right_z"
-    );
+    assert_eq!(lines.next().unwrap(), "s,x,y,z,yaw,pitch,roll,curvature,superelevation,grade,left_x,left_y,left_z,right_x,right_y,right_z");
     let rows: Vec<Vec<f64>> = lines.map(|l| l.split(',').map(|v| v.parse().unwrap()).collect()).collect();
     assert_eq!(rows.len(), 401);
     let last = &rows[400];

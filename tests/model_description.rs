@@ -10,11 +10,7 @@ fn committed_model_descriptions_are_current() {
         let path = dir.join(format!("{}.xml", info.identifier));
         let committed = std::fs::read_to_string(&path).unwrap_or_default();
         let generated = railfmu_fmi::xml::model_description(&info);
-        assert!(
-            committed == generated,
-            "{} differs from what the code generates: run `cargo xtask model-description` and commit it",
-            path.display()
-        );
+        assert!(committed == generated, "{} differs from what the code generates: run `cargo xtask model-description` and commit it", path.display());
     }
 }
 

@@ -1,13 +1,13 @@
 //! The C ABI of FMI 2.0 co-simulation. Every function checks its pointers, catches
 //! panics and answers with a status; the `export_fmi2!` macro gives them their names.
 
+use crate::description::ModelInfo;
 use crate::instance::{Call, Component, Instance, Snapshot, StatusKind};
 use crate::logger::Logger;
 use crate::model::{Context, Model};
 use crate::types::*;
 use crate::uri::file_uri_to_path;
 use crate::variable::Value;
-use crate::description::ModelInfo;
 use std::ffi::{c_char, c_int, CStr, CString};
 use std::panic::{catch_unwind, AssertUnwindSafe};
 
@@ -19,10 +19,7 @@ pub struct Factory {
 
 impl Factory {
     pub fn of<M: Model>() -> Factory {
-        Factory {
-            info: M::info,
-            create: |info, guid, name, logger, ctx| Box::new(Instance::<M>::new(info, guid, name, logger, ctx)),
-        }
+        Factory { info: M::info, create: |info, guid, name, logger, ctx| Box::new(Instance::<M>::new(info, guid, name, logger, ctx)) }
     }
 }
 
@@ -184,7 +181,10 @@ pub unsafe fn instantiate(
             known.push(format!("{} {}", info.identifier, g));
         }
         let Some((factory, info, g)) = found else {
-            return fail(format!("GUID {guid} does not match this binary's models ({}): the modelDescription.xml and the binary are from different builds", known.join(", ")));
+            return fail(format!(
+                "GUID {guid} does not match this binary's models ({}): the modelDescription.xml and the binary are from different builds",
+                known.join(", ")
+            ));
         };
         let Some(location) = c_str(resource_location).filter(|l| !l.is_empty()) else {
             return fail("the resource location is NULL or empty (expected a file: URI of the FMU's resources folder)".into());

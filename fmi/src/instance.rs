@@ -185,10 +185,7 @@ impl<M: Model> Instance<M> {
     }
 
     fn variable(&self, vr: u32) -> Result<&Variable, Fail> {
-        self.info
-            .variables
-            .get(vr as usize)
-            .ok_or_else(|| err(format!("value reference {vr} does not exist in model {}", self.info.identifier)))
+        self.info.variables.get(vr as usize).ok_or_else(|| err(format!("value reference {vr} does not exist in model {}", self.info.identifier)))
     }
 
     /// Brings outputs and calculated parameters up to date before a get.
@@ -198,9 +195,7 @@ impl<M: Model> Instance<M> {
         }
         let c = &mut self.core;
         if c.state == S::InitializationMode {
-            c.model
-                .initialize(&c.ctx, &mut c.values)
-                .map_err(|e| err(format!("initialization failed: {e}")))?;
+            c.model.initialize(&c.ctx, &mut c.values).map_err(|e| err(format!("initialization failed: {e}")))?;
         }
         c.model.update_outputs(&mut c.values);
         c.outputs_valid = true;
@@ -353,9 +348,7 @@ impl<M: Model> Component for Instance<M> {
 
     fn exit_initialization_mode(&mut self) -> Result<(), Fail> {
         let c = &mut self.core;
-        c.model
-            .initialize(&c.ctx, &mut c.values)
-            .map_err(|e| err(format!("initialization failed: {e}")))?;
+        c.model.initialize(&c.ctx, &mut c.values).map_err(|e| err(format!("initialization failed: {e}")))?;
         c.model.update_outputs(&mut c.values);
         c.outputs_valid = true;
         c.state = S::StepComplete;
@@ -404,20 +397,11 @@ impl<M: Model> Component for Instance<M> {
             let v = self.variable(vr)?;
             let settable = match state {
                 S::Instantiated | S::InitializationMode => matches!(v.causality, Causality::Parameter | Causality::Input),
-                S::StepComplete => {
-                    v.causality == Causality::Input
-                        || (v.causality == Causality::Parameter && v.variability == Variability::Tunable)
-                }
+                S::StepComplete => v.causality == Causality::Input || (v.causality == Causality::Parameter && v.variability == Variability::Tunable),
                 _ => false,
             };
             if !settable {
-                return Err(err(format!(
-                    "variable '{}' ({:?}, {:?}) cannot be set in state {}",
-                    v.name,
-                    v.causality,
-                    v.variability,
-                    state.name()
-                )));
+                return Err(err(format!("variable '{}' ({:?}, {:?}) cannot be set in state {}", v.name, v.causality, v.variability, state.name())));
             }
             v.check(&value).map_err(err)?;
         }

@@ -39,10 +39,7 @@ impl Logger {
         } else {
             let mut enabled = self.enabled;
             for c in categories {
-                let i = LOG_CATEGORIES
-                    .iter()
-                    .position(|(n, _)| n == c)
-                    .ok_or_else(|| format!("unknown log category '{c}'"))?;
+                let i = LOG_CATEGORIES.iter().position(|(n, _)| n == c).ok_or_else(|| format!("unknown log category '{c}'"))?;
                 enabled[i] = on;
             }
             self.enabled = enabled;
@@ -98,14 +95,7 @@ impl Logger {
             // the single variadic argument a NUL-terminated string, so no `%` in the
             // message is interpreted.
             unsafe {
-                cb(
-                    self.environment,
-                    self.instance_name.as_ptr(),
-                    status as i32,
-                    category.as_ptr(),
-                    c"%s".as_ptr(),
-                    message.as_ptr(),
-                );
+                cb(self.environment, self.instance_name.as_ptr(), status as i32, category.as_ptr(), c"%s".as_ptr(), message.as_ptr());
             }
         }
     }

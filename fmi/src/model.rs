@@ -2,9 +2,9 @@
 //! of the state machine or of logging: it declares its variables and supplies its
 //! equations (the Reference-FMU split).
 
+use crate::description::ModelInfo;
 use crate::state::{StateReader, StateWriter};
 use crate::variable::{Value, Variable};
-use crate::description::ModelInfo;
 use std::path::PathBuf;
 
 /// The values of all variables, indexed by value reference.

@@ -159,11 +159,7 @@ pub fn open<'a>(guid: &str, bytes: &'a [u8]) -> Result<&'a [u8], String> {
     let glen = r.u32()? as usize;
     let g = r.take(glen).map_err(|_| "FMU state is truncated in its GUID".to_string())?;
     if g != guid.as_bytes() {
-        return Err(format!(
-            "FMU state belongs to model GUID {} and cannot be restored into GUID {}",
-            String::from_utf8_lossy(g),
-            guid
-        ));
+        return Err(format!("FMU state belongs to model GUID {} and cannot be restored into GUID {}", String::from_utf8_lossy(g), guid));
     }
     let plen = r.u64()? as usize;
     let payload = r.take(plen).map_err(|_| format!("FMU state is truncated: payload of {plen} bytes announced"))?;

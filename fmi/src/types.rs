@@ -55,14 +55,7 @@ pub const FMI2_TERMINATED: c_int = 3;
 /// `fmi2CallbackLogger`: variadic; railfmu always calls it with the format `"%s"`
 /// and the message as the single variadic argument, so a `%` in a message is never
 /// read as a conversion.
-pub type CallbackLogger = unsafe extern "C" fn(
-    Fmi2ComponentEnvironment,
-    Fmi2String,
-    c_int,
-    Fmi2String,
-    Fmi2String,
-    ...
-);
+pub type CallbackLogger = unsafe extern "C" fn(Fmi2ComponentEnvironment, Fmi2String, c_int, Fmi2String, Fmi2String, ...);
 pub type CallbackAllocateMemory = unsafe extern "C" fn(usize, usize) -> *mut c_void;
 pub type CallbackFreeMemory = unsafe extern "C" fn(*mut c_void);
 pub type StepFinished = unsafe extern "C" fn(Fmi2ComponentEnvironment, c_int);

@@ -5,9 +5,7 @@ use std::path::PathBuf;
 /// Turns `file:///path`, `file://localhost/path` or `file:/path` (percent-encoded)
 /// into a local path. Other schemes and remote hosts are rejected.
 pub fn file_uri_to_path(uri: &str) -> Result<PathBuf, String> {
-    let rest = uri
-        .strip_prefix("file:")
-        .ok_or_else(|| format!("resource location '{uri}' is not a file: URI"))?;
+    let rest = uri.strip_prefix("file:").ok_or_else(|| format!("resource location '{uri}' is not a file: URI"))?;
     let path = if let Some(authority_and_path) = rest.strip_prefix("//") {
         let (host, path) = match authority_and_path.find('/') {
             Some(i) => authority_and_path.split_at(i),

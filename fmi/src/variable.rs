@@ -187,12 +187,7 @@ impl Variable {
     /// Checks a value against the variable's type and declared range.
     pub fn check(&self, value: &Value) -> Result<(), String> {
         if std::mem::discriminant(value) != std::mem::discriminant(&self.start) {
-            return Err(format!(
-                "variable '{}' is of type {}, not {}",
-                self.name,
-                self.start.type_name(),
-                value.type_name()
-            ));
+            return Err(format!("variable '{}' is of type {}, not {}", self.name, self.start.type_name(), value.type_name()));
         }
         if let Value::Integer(i) = value {
             let x = *i as f64;

@@ -204,8 +204,7 @@ fn render(info: &ModelInfo, guid: &str) -> String {
     emit(Event::End(BytesEnd::new("ModelVariables")));
 
     emit(Event::Start(BytesStart::new("ModelStructure")));
-    let outputs: Vec<(usize, &Variable)> =
-        info.variables.iter().enumerate().filter(|(_, v)| v.causality == Causality::Output).collect();
+    let outputs: Vec<(usize, &Variable)> = info.variables.iter().enumerate().filter(|(_, v)| v.causality == Causality::Output).collect();
     if !outputs.is_empty() {
         emit(Event::Start(BytesStart::new("Outputs")));
         for (i, v) in &outputs {
@@ -219,10 +218,7 @@ fn render(info: &ModelInfo, guid: &str) -> String {
         .variables
         .iter()
         .enumerate()
-        .filter(|(_, v)| {
-            v.causality == Causality::CalculatedParameter
-                || (v.causality == Causality::Output && v.initial() != Some(Initial::Exact))
-        })
+        .filter(|(_, v)| v.causality == Causality::CalculatedParameter || (v.causality == Causality::Output && v.initial() != Some(Initial::Exact)))
         .collect();
     if !initial.is_empty() {
         emit(Event::Start(BytesStart::new("InitialUnknowns")));

@@ -48,11 +48,7 @@ pub struct Section {
 
 /// Gauss–Legendre points and weights on [0, 1], three points (exact to degree 5: the
 /// pre-stress and linearised axial terms, of degree 4, are integrated exactly).
-const GAUSS: [(f64, f64); 3] = [
-    (0.112_701_665_379_258_31, 5.0 / 18.0),
-    (0.5, 8.0 / 18.0),
-    (0.887_298_334_620_741_7, 5.0 / 18.0),
-];
+const GAUSS: [(f64, f64); 3] = [(0.112_701_665_379_258_31, 5.0 / 18.0), (0.5, 8.0 / 18.0), (0.887_298_334_620_741_7, 5.0 / 18.0)];
 
 /// Cubic Hermite shape functions on ξ ∈ [0, 1] for an element of length `l`
 /// (Gerstmayr & Shabana 2006): values.

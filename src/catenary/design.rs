@@ -300,9 +300,7 @@ impl CatenaryDesign {
     /// with the registration arm, 1/k = 1/k_sa + 1/k_ra [N/m].
     pub fn contact_support_stiffness(&self) -> f64 {
         match self.registration_arm {
-            Some(ra) if self.steady_arm_stiffness + ra.stiffness > 0.0 => {
-                self.steady_arm_stiffness * ra.stiffness / (self.steady_arm_stiffness + ra.stiffness)
-            }
+            Some(ra) if self.steady_arm_stiffness + ra.stiffness > 0.0 => self.steady_arm_stiffness * ra.stiffness / (self.steady_arm_stiffness + ra.stiffness),
             Some(_) => 0.0,
             None => self.steady_arm_stiffness,
         }
@@ -395,12 +393,7 @@ impl CatenaryDesign {
             return Err(DesignError(format!("spans must be at least 1 and at most {MAX_SPANS} (got {})", self.spans.len())));
         }
         if self.supports.len() != self.spans.len() + 1 {
-            return Err(DesignError(format!(
-                "supports: {} spans need {} supports (got {})",
-                self.spans.len(),
-                self.spans.len() + 1,
-                self.supports.len()
-            )));
+            return Err(DesignError(format!("supports: {} spans need {} supports (got {})", self.spans.len(), self.spans.len() + 1, self.supports.len())));
         }
         for (name, w) in [("contact_wire", &self.contact_wire), ("messenger_wire", &self.messenger_wire)] {
             positive(&format!("{name}.mass_per_length"), w.mass_per_length)?;
@@ -412,10 +405,7 @@ impl CatenaryDesign {
         for (i, s) in self.supports.iter().enumerate() {
             positive(&format!("supports[{i}].encumbrance"), s.encumbrance)?;
             if !(s.stagger.is_finite() && s.stagger.abs() <= MAX_STAGGER) {
-                return Err(DesignError(format!(
-                    "supports[{i}].stagger = {} m: beyond ±{MAX_STAGGER} m, wider than any pan head (is it in mm?)",
-                    s.stagger
-                )));
+                return Err(DesignError(format!("supports[{i}].stagger = {} m: beyond ±{MAX_STAGGER} m, wider than any pan head (is it in mm?)", s.stagger)));
             }
         }
         for (i, s) in self.spans.iter().enumerate() {
@@ -433,11 +423,7 @@ impl CatenaryDesign {
             }
             for (j, &d) in s.droppers.iter().enumerate() {
                 if !(d.is_finite() && d > 0.0 && d < s.length) {
-                    return Err(DesignError(format!(
-                        "{key}.droppers: dropper {} at {d} m lies outside the span (0, {} m)",
-                        j + 1,
-                        s.length
-                    )));
+                    return Err(DesignError(format!("{key}.droppers: dropper {} at {d} m lies outside the span (0, {} m)", j + 1, s.length)));
                 }
                 if j > 0 && d <= s.droppers[j - 1] {
                     return Err(DesignError(format!(
@@ -449,10 +435,7 @@ impl CatenaryDesign {
             }
             let encumbrance = self.supports[i].encumbrance.min(self.supports[i + 1].encumbrance);
             if s.presag >= encumbrance {
-                return Err(DesignError(format!(
-                    "{key}.presag {} m is not smaller than the encumbrance {encumbrance} m at its supports",
-                    s.presag
-                )));
+                return Err(DesignError(format!("{key}.presag {} m is not smaller than the encumbrance {encumbrance} m at its supports", s.presag)));
             }
         }
         non_negative("droppers.mass_per_length", self.dropper_mass_per_length)?;
@@ -474,26 +457,15 @@ impl CatenaryDesign {
         positive("element_length", self.element_length)?;
         let shortest = self.spans.iter().map(|s| s.length).fold(f64::INFINITY, f64::min);
         if self.element_length > shortest {
-            return Err(DesignError(format!(
-                "element_length {} m exceeds the shortest span, {shortest} m",
-                self.element_length
-            )));
+            return Err(DesignError(format!("element_length {} m exceeds the shortest span, {shortest} m", self.element_length)));
         }
         let stations = self.station_count();
         if stations > MAX_STATIONS {
-            return Err(DesignError(format!(
-                "element_length {} m gives {stations} nodes per wire, more than {MAX_STATIONS}",
-                self.element_length
-            )));
+            return Err(DesignError(format!("element_length {} m gives {stations} nodes per wire, more than {MAX_STATIONS}", self.element_length)));
         }
         let r = &self.evaluated_spans;
         if r.start >= r.end || r.end > self.spans.len() {
-            return Err(DesignError(format!(
-                "evaluated_spans {}..{} is not a non-empty range of the {} spans",
-                r.start + 1,
-                r.end,
-                self.spans.len()
-            )));
+            return Err(DesignError(format!("evaluated_spans {}..{} is not a non-empty range of the {} spans", r.start + 1, r.end, self.spans.len())));
         }
         Ok(())
     }
@@ -513,10 +485,7 @@ impl PantographDesign {
     /// Checks that the pantograph can be built.
     pub fn validate(&self) -> Result<(), DesignError> {
         if !(1..=MAX_STAGES).contains(&self.stages.len()) {
-            return Err(DesignError(format!(
-                "pantograph: a lumped-mass model has 1 to {MAX_STAGES} masses (got {})",
-                self.stages.len()
-            )));
+            return Err(DesignError(format!("pantograph: a lumped-mass model has 1 to {MAX_STAGES} masses (got {})", self.stages.len())));
         }
         // Named by the pantograph file's key and the FMU's parameter.
         let key = |i: usize, file: &str, fmu: char| format!("masses[{i}].{file} (pantograph.{fmu}{})", i + 1);

@@ -38,10 +38,10 @@
 //! static state (and the droppers' small geometric stiffness), which the iteration
 //! removes (modified Newton) in one or two more back-substitutions.
 
+use super::band::{BandCholesky, Local};
 use super::design::CatenaryDesign;
 use super::mesh::{dof, Layout, Mesh, Z};
 use super::pantograph::Formulation;
-use super::band::{BandCholesky, Local};
 use super::sparse::{Assembly, Matrix, Pair};
 use super::statics::{self, StaticState};
 use crate::solver::{GeneralizedAlpha, Motion, StepCache};
@@ -76,13 +76,22 @@ impl Default for Options {
 pub enum ContactLoad {
     None,
     /// A given upward force [N] at `x` [m] along the line, at the end of the step.
-    Force { x: f64, force: f64 },
+    Force {
+        x: f64,
+        force: f64,
+    },
     /// A pan-head at `x` whose height at the end of the step [m above rail] is
     /// `head_free − head_compliance · F` for contact force `F` (the pantograph's
     /// Newmark step, see `pantograph::Prediction`); the force follows from
     /// `formulation` (penalty `stiffness` [N/m] for the elastic one) and is solved
     /// together with the catenary.
-    Head { x: f64, head_free: f64, head_compliance: f64, formulation: Formulation, stiffness: f64 },
+    Head {
+        x: f64,
+        head_free: f64,
+        head_compliance: f64,
+        formulation: Formulation,
+        stiffness: f64,
+    },
 }
 
 /// Result of a step.
@@ -467,8 +476,7 @@ impl Catenary {
     /// no load and do not move. The cache keeps [`COLUMN_CACHE`] per contact and
     /// evicts the oldest column that none of them uses.
     fn contact_columns(&mut self, ns: &[Sparse4]) -> Vec<Vec<(usize, f64)>> {
-        let needed: Vec<Vec<(usize, f64)>> =
-            ns.iter().map(|n| n.iter().copied().filter(|&(j, w)| !self.mesh.fixed[j] && w != 0.0).collect()).collect();
+        let needed: Vec<Vec<(usize, f64)>> = ns.iter().map(|n| n.iter().copied().filter(|&(j, w)| !self.mesh.fixed[j] && w != 0.0).collect()).collect();
         let capacity = COLUMN_CACHE * ns.len().max(1);
         let m = self.steps.current_mut();
         for &(j, _) in needed.iter().flatten() {
@@ -483,10 +491,7 @@ impl Catenary {
             let column = m.factor.solve_local(&[(j, 1.0)]);
             m.columns.push((j, column));
         }
-        needed
-            .into_iter()
-            .map(|n| n.into_iter().map(|(j, w)| (m.columns.iter().position(|(c, _)| *c == j).unwrap(), w)).collect())
-            .collect()
+        needed.into_iter().map(|n| n.into_iter().map(|(j, w)| (m.columns.iter().position(|(c, _)| *c == j).unwrap(), w)).collect()).collect()
     }
 
     /// `xᵀ A₀⁻¹ n` for a sparse `x`, from the columns of `n`.
@@ -573,8 +578,7 @@ impl Catenary {
     fn slack_set_holds(&self, used: &[usize]) -> bool {
         let mut k = 0;
         for (i, u) in self.dropper_u.iter().enumerate() {
-            let e = self.dropper_elongation[i]
-                + u.iter().map(|&(j, w)| w * (self.q1[j] - self.statics.q[j])).sum::<f64>();
+            let e = self.dropper_elongation[i] + u.iter().map(|&(j, w)| w * (self.q1[j] - self.statics.q[j])).sum::<f64>();
             let slack = self.mesh.droppers[i].is_slack(e);
             let listed = used.get(k) == Some(&i);
             if listed {
@@ -713,7 +717,12 @@ impl Catenary {
                 let mut sol = b[..ns].to_vec();
                 let mut e = 0;
                 for &on in active {
-                    sol.push(if on { e += 1; b[ns + e - 1] } else { 0.0 });
+                    sol.push(if on {
+                        e += 1;
+                        b[ns + e - 1]
+                    } else {
+                        0.0
+                    });
                 }
                 Some(sol)
             };

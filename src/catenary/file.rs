@@ -58,10 +58,7 @@
 //! last one to the roof); the uplift on the lowest frame is
 //! F = `static_uplift` + `aero_coefficient`·V², V the train speed in m/s.
 
-use super::design::{
-    Arm, CatenaryDesign, DesignError, PantographDesign, Span, Stage, Support, Wire, MAX_DROPPERS_PER_SPAN, MAX_SPANS,
-    MAX_STAGES,
-};
+use super::design::{Arm, CatenaryDesign, DesignError, PantographDesign, Span, Stage, Support, Wire, MAX_DROPPERS_PER_SPAN, MAX_SPANS, MAX_STAGES};
 use serde::Deserialize;
 use std::path::Path;
 
@@ -253,20 +250,8 @@ impl LineFile {
         if let Some((i, s)) = self.spans.iter().enumerate().find(|(_, s)| s.droppers.len() > MAX_DROPPERS_PER_SPAN) {
             return Err(format!("spans[{i}].droppers: {} droppers, more than {MAX_DROPPERS_PER_SPAN}", s.droppers.len()));
         }
-        let spans = expand(
-            &self.spans,
-            |s| s.count,
-            |s| Span { length: s.length, droppers: s.droppers.clone(), presag: s.presag },
-            "spans",
-            MAX_SPANS,
-        )?;
-        let supports = expand(
-            &self.supports,
-            |s| s.count,
-            |s| Support { encumbrance: s.encumbrance, stagger: s.stagger },
-            "supports",
-            MAX_SPANS + 1,
-        )?;
+        let spans = expand(&self.spans, |s| s.count, |s| Span { length: s.length, droppers: s.droppers.clone(), presag: s.presag }, "spans", MAX_SPANS)?;
+        let supports = expand(&self.supports, |s| s.count, |s| Support { encumbrance: s.encumbrance, stagger: s.stagger }, "supports", MAX_SPANS + 1)?;
         let n = spans.len();
         let evaluated_spans = match self.evaluated_spans {
             Some([first, last]) => {

@@ -359,8 +359,7 @@ impl Mesh {
 
     /// Total weight of everything modelled [N].
     pub fn total_weight(&self) -> f64 {
-        let wires: f64 =
-            self.wires.iter().map(|w| w.section.mass_per_length * w.elements.iter().map(|e| e.length).sum::<f64>()).sum();
+        let wires: f64 = self.wires.iter().map(|w| w.section.mass_per_length * w.elements.iter().map(|e| e.length).sum::<f64>()).sum();
         (wires + self.lumped.iter().map(|l| l.1).sum::<f64>()) * self.gravity
     }
 
@@ -385,13 +384,7 @@ impl Mesh {
         }
         Mesh {
             n_nodes: n,
-            wires: vec![Wire {
-                section,
-                tension,
-                nodes: (0..n).collect(),
-                x,
-                elements: vec![Element { length: l, prestress: tension }; elements],
-            }],
+            wires: vec![Wire { section, tension, nodes: (0..n).collect(), x, elements: vec![Element { length: l, prestress: tension }; elements] }],
             droppers: Vec::new(),
             springs: Vec::new(),
             lumped: Vec::new(),
@@ -499,17 +492,8 @@ impl Mesh {
                 lumped.push((cw(s), m_contact));
             }
         }
-        let mut mesh = Mesh {
-            n_nodes,
-            wires,
-            droppers: mesh_droppers,
-            springs,
-            lumped,
-            fixed,
-            gravity: g,
-            rayleigh: (c.rayleigh_alpha, c.rayleigh_beta),
-            initial,
-        };
+        let mut mesh =
+            Mesh { n_nodes, wires, droppers: mesh_droppers, springs, lumped, fixed, gravity: g, rayleigh: (c.rayleigh_alpha, c.rayleigh_beta), initial };
         mesh.set_clamp_masses(c);
         Ok((
             mesh,

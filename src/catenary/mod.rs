@@ -30,16 +30,16 @@
 //! println!("force {} N, uplift {} m", out.force, cat.uplift_at(100.0).unwrap());
 //! ```
 
-pub mod design;
-pub mod file;
-pub mod elasticity;
-pub mod pantograph;
-pub mod statistics;
 pub mod ancf;
-pub mod sparse;
 pub mod band;
-pub mod mesh;
-pub mod statics;
+pub mod design;
 pub mod dynamics;
+pub mod elasticity;
+pub mod file;
+pub mod mesh;
+pub mod pantograph;
+pub mod sparse;
+pub mod statics;
+pub mod statistics;
 #[cfg(test)]
 mod verification;

@@ -181,14 +181,8 @@ impl Pantograph {
     /// the uplift `preload` [N], stepped with step `h` [s].
     pub fn new(design: &PantographDesign, preload: f64, integrator: GeneralizedAlpha, h: f64) -> Self {
         let n = design.stages.len();
-        let mut p = Pantograph {
-            design: design.clone(),
-            motion: Motion::at_rest(integrator, &vec![0.0; n]),
-            preload,
-            base: (0.0, 0.0),
-            h,
-            keff_inv: Vec::new(),
-        };
+        let mut p =
+            Pantograph { design: design.clone(), motion: Motion::at_rest(integrator, &vec![0.0; n]), preload, base: (0.0, 0.0), h, keff_inv: Vec::new() };
         p.set_step(h);
         p
     }

@@ -136,8 +136,18 @@ impl Pair {
                 let ra = ea.get(i).map_or(usize::MAX, |e| e.0);
                 let rb = eb.get(k).map_or(usize::MAX, |e| e.0);
                 let r = ra.min(rb);
-                let x = if ra == r { i += 1; ea[i - 1].1 } else { 0.0 };
-                let y = if rb == r { k += 1; eb[k - 1].1 } else { 0.0 };
+                let x = if ra == r {
+                    i += 1;
+                    ea[i - 1].1
+                } else {
+                    0.0
+                };
+                let y = if rb == r {
+                    k += 1;
+                    eb[k - 1].1
+                } else {
+                    0.0
+                };
                 if r == j {
                     diag_a[j] = x;
                     diag_b[j] = y;

@@ -191,12 +191,9 @@ fn update_prestress(mesh: &mut Mesh, q: &[f64], history: &mut [Option<(f64, f64)
 /// lengths and stiffnesses, the support preloads and the wires' initial stresses in
 /// `mesh`, and returns the static state.
 pub fn form_find(mesh: &mut Mesh, layout: &Layout, design: &CatenaryDesign) -> Result<StaticState, String> {
-    let mut constraints: Vec<Constraint> =
-        layout.dropper_heights.iter().enumerate().map(|(i, &z)| Constraint::DropperHeight { dropper: i, z }).collect();
+    let mut constraints: Vec<Constraint> = layout.dropper_heights.iter().enumerate().map(|(i, &z)| Constraint::DropperHeight { dropper: i, z }).collect();
     // Messenger support i (0-based among the inner ones) is at support i + 1.
-    constraints.extend(
-        layout.messenger_supports.iter().enumerate().map(|(i, &s)| Constraint::SpringHeight { spring: s, z: layout.messenger_heights[i + 1] }),
-    );
+    constraints.extend(layout.messenger_supports.iter().enumerate().map(|(i, &s)| Constraint::SpringHeight { spring: s, z: layout.messenger_heights[i + 1] }));
     let mut q = mesh.initial.clone();
     let mut passes = 0;
     let mut history = vec![None; mesh.wires.len()];
@@ -305,10 +302,8 @@ mod tests {
         let t = design.contact_wire.tension;
         let w = design.contact_wire.mass_per_length * crate::catenary::design::GRAVITY;
         let mu = (t / design.contact_wire.ei).sqrt();
-        let clamp_weight = |i: usize| {
-            mesh.lumped.iter().filter(|(n, _)| *n == mesh.droppers[i].contact).map(|l| l.1).sum::<f64>()
-                * crate::catenary::design::GRAVITY
-        };
+        let clamp_weight =
+            |i: usize| mesh.lumped.iter().filter(|(n, _)| *n == mesh.droppers[i].contact).map(|l| l.1).sum::<f64>() * crate::catenary::design::GRAVITY;
         let lift = |i: usize| (st.dropper_forces[i] - clamp_weight(i)) / t / (2.0 * mu);
         let span_of = |x: f64| design.span_at(x).map(|(i, _)| i);
         let mut worst_between = 0.0f64;

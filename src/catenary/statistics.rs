@@ -380,11 +380,9 @@ mod tests {
         }
         assert_eq!(run(&|_| dt), plain.summary());
         let reference = plain.summary();
-        for (label, steps) in [
-            ("dt/2", &(|_| dt / 2.0) as &dyn Fn(usize) -> f64),
-            ("1.5 dt", &|_| 1.5 * dt),
-            ("mixed", &|k| [0.5, 1.5, 1.0, 0.25, 0.75, 3.0][k % 6] * dt),
-        ] {
+        for (label, steps) in
+            [("dt/2", &(|_| dt / 2.0) as &dyn Fn(usize) -> f64), ("1.5 dt", &|_| 1.5 * dt), ("mixed", &|k| [0.5, 1.5, 1.0, 0.25, 0.75, 3.0][k % 6] * dt)]
+        {
             let r = run(steps);
             // Linear interpolation between step ends at most 6 ms apart errs by at most
             // h²/8 · max|F''| = (6 ms)²/8 · (30 (6π)² + 20 (14π)²) N/s² = 0.22 N.

@@ -3,10 +3,10 @@
 //! Woodbury-corrected step against dropper slackening; state save/restore.
 
 use super::ancf::Section;
+use super::design::en50318_2002_pantograph;
 use super::design::{en50318_2018_simple_catenary, CatenaryDesign};
 use super::dynamics::{Catenary, ContactLoad, Options};
 use super::mesh::{dof, Mesh, D, Z};
-use super::design::en50318_2002_pantograph;
 use super::pantograph::{Formulation, Pantograph};
 
 const CONTACT_WIRE: Section = Section { mass_per_length: 1.35, ea: 1.5e7, ei: 195.0 };
@@ -78,8 +78,7 @@ fn moving_load_deflection(x: f64, t: f64, p: f64, v: f64, len: f64, modes: usize
         let k = n as f64 * std::f64::consts::PI / len;
         let om = ((TENSION * k * k + CONTACT_WIRE.ei * k.powi(4)) / CONTACT_WIRE.mass_per_length).sqrt();
         let big = k * v;
-        let eta = 2.0 * p / (CONTACT_WIRE.mass_per_length * len) / (om * om - big * big)
-            * ((big * t).sin() - big / om * (om * t).sin());
+        let eta = 2.0 * p / (CONTACT_WIRE.mass_per_length * len) / (om * om - big * big) * ((big * t).sin() - big / om * (om * t).sin());
         w += eta * (k * x).sin();
     }
     w
@@ -226,13 +225,7 @@ fn constraint_contact_is_stable_under_a_moving_pantograph() {
             let x = x0 + speed * (cat.time() + h);
             let pred = pan.predict(pd.static_uplift, (0.0, 0.0));
             let out = cat
-                .step(&ContactLoad::Head {
-                    x,
-                    head_free: datum + pred.head_free(),
-                    head_compliance: pred.head_compliance(),
-                    formulation,
-                    stiffness: 5e4,
-                })
+                .step(&ContactLoad::Head { x, head_free: datum + pred.head_free(), head_compliance: pred.head_compliance(), formulation, stiffness: 5e4 })
                 .unwrap();
             pan.advance(&pred, out.force);
             if formulation == Formulation::Constraint {
@@ -270,11 +263,9 @@ fn catenary_is_send_and_clone() {
 #[test]
 fn bad_options_and_designs_are_errors() {
     let design = small_catenary();
-    for options in [
-        Options { step: 0.0, ..Options::default() },
-        Options { step: f64::NAN, ..Options::default() },
-        Options { rho_inf: 1.5, ..Options::default() },
-    ] {
+    for options in
+        [Options { step: 0.0, ..Options::default() }, Options { step: f64::NAN, ..Options::default() }, Options { rho_inf: 1.5, ..Options::default() }]
+    {
         let e = Catenary::new(&design, options).err().unwrap();
         assert!(matches!(e, super::dynamics::CatenaryError::Invalid(_)), "{e}");
     }

@@ -208,10 +208,7 @@ impl DrFunction {
                 return Err(ConicityError::Samples(format!("point {i} (y = {yi}, Δr = {di}) is not finite")));
             }
             if i > 0 && yi <= y[i - 1] {
-                return Err(ConicityError::Samples(format!(
-                    "y does not increase at point {i} (y = {yi} after {})",
-                    y[i - 1]
-                )));
+                return Err(ConicityError::Samples(format!("y does not increase at point {i} (y = {yi} after {})", y[i - 1])));
             }
         }
         Ok(DrFunction { y: y.to_vec(), dr: dr.to_vec() })
@@ -252,8 +249,7 @@ impl DrFunction {
     pub fn from_csv_file(path: impl AsRef<Path>) -> Result<Self, ConicityError> {
         let path = path.as_ref();
         let source = path.display().to_string();
-        let text = std::fs::read_to_string(path)
-            .map_err(|e| ConicityError::Parse { source: source.clone(), line: 0, message: e.to_string() })?;
+        let text = std::fs::read_to_string(path).map_err(|e| ConicityError::Parse { source: source.clone(), line: 0, message: e.to_string() })?;
         Self::parse_csv(&text, &source)
     }
 
@@ -300,11 +296,7 @@ impl DrFunction {
     }
 
     /// The equivalent conicities for several amplitudes \[m\]; the first failure is returned.
-    pub fn equivalent_conicities(
-        &self,
-        amplitudes: &[f64],
-        method: Method,
-    ) -> Result<Vec<EquivalentConicity>, ConicityError> {
+    pub fn equivalent_conicities(&self, amplitudes: &[f64], method: Method) -> Result<Vec<EquivalentConicity>, ConicityError> {
         amplitudes.iter().map(|&a| self.equivalent_conicity(a, method)).collect()
     }
 
@@ -344,10 +336,7 @@ impl DrFunction {
         let mut left = vec![(0.0, 0.0)];
         left.extend(self.y.iter().zip(&self.dr).rev().filter(|(&y, _)| y < y0).map(|(&y, &d)| (y0 - y, -d)));
         if right.len() < 2 || left.len() < 2 {
-            return Err(ConicityError::NoCentre(format!(
-                "the zero of Δr at y = {:.3} mm is at the end of the table",
-                y0 * 1e3
-            )));
+            return Err(ConicityError::NoCentre(format!("the zero of Δr at y = {:.3} mm is at the end of the table", y0 * 1e3)));
         }
         Ok((y0, Branch::new(right), Branch::new(left)))
     }
@@ -397,12 +386,7 @@ impl DrFunction {
             )));
         }
         let integral = left.half_period(a) + right.half_period(b);
-        Ok(EquivalentConicity {
-            amplitude,
-            tan_gamma_e: (PI / integral).powi(2),
-            centre: y0,
-            turning_points: (y0 - a, y0 + b),
-        })
+        Ok(EquivalentConicity { amplitude, tan_gamma_e: (PI / integral).powi(2), centre: y0, turning_points: (y0 - a, y0 + b) })
     }
 
     // ---- Harmonic linearisation -----------------------------------------------------
@@ -720,11 +704,7 @@ mod tests {
             for method in [Method::Klingel, Method::HarmonicLinearisation] {
                 for a in amplitudes() {
                     let c = dr.equivalent_conicity(a, method).unwrap();
-                    assert!(
-                        (c.tan_gamma_e / gamma - 1.0).abs() < 1e-9,
-                        "{method:?} γ = {gamma}, ŷ = {a}: {}",
-                        c.tan_gamma_e
-                    );
+                    assert!((c.tan_gamma_e / gamma - 1.0).abs() < 1e-9, "{method:?} γ = {gamma}, ŷ = {a}: {}", c.tan_gamma_e);
                     assert!(c.centre.abs() < 1e-12);
                     assert!((c.turning_points.1 - c.turning_points.0 - 2.0 * a).abs() < 1e-12);
                 }
@@ -805,9 +785,7 @@ mod tests {
     #[test]
     fn both_sign_conventions_give_the_same_conicity() {
         // An asymmetric, nonlinear Δr (flange-like rise on one side, offset).
-        let dr = table(-9.0 * MM, 8.0 * MM, 0.1 * MM, |y| {
-            0.3 * y + 2000.0 * y * y * y.max(0.0) + 0.4 * MM + 0.1 * MM * (y / MM).sin()
-        });
+        let dr = table(-9.0 * MM, 8.0 * MM, 0.1 * MM, |y| 0.3 * y + 2000.0 * y * y * y.max(0.0) + 0.4 * MM + 0.1 * MM * (y / MM).sin());
         let m = dr.mirrored();
         assert_eq!(m.domain(), (-8.0 * MM, 9.0 * MM));
         assert!((m.eval(-3.0 * MM).unwrap() + dr.eval(3.0 * MM).unwrap()).abs() < 1e-15);
@@ -865,13 +843,7 @@ mod tests {
 
     #[test]
     fn a_dead_zone_gives_zero_conicity_until_the_amplitude_leaves_it() {
-        let dr = table(-6.0 * MM, 6.0 * MM, 0.1 * MM, |y: f64| {
-            if y.abs() <= 1.5 * MM + 1e-12 {
-                0.0
-            } else {
-                y.signum() * (0.2 * (y.abs() - 1.5 * MM))
-            }
-        });
+        let dr = table(-6.0 * MM, 6.0 * MM, 0.1 * MM, |y: f64| if y.abs() <= 1.5 * MM + 1e-12 { 0.0 } else { y.signum() * (0.2 * (y.abs() - 1.5 * MM)) });
         let k = |a: f64| dr.equivalent_conicity(a, Method::Klingel).unwrap().tan_gamma_e;
         assert_eq!(k(1.0 * MM), 0.0);
         assert_eq!(k(1.5 * MM), 0.0);
@@ -940,11 +912,8 @@ mod tests {
     #[test]
     fn en15302_benchmark_cases_are_within_the_tolerance_band() {
         let root = env!("CARGO_MANIFEST_DIR");
-        let candidates = [
-            format!("{root}/shared/reference/en15302"),
-            format!("{root}/../shared/reference/en15302"),
-            "/work/shared/reference/en15302".to_string(),
-        ];
+        let candidates =
+            [format!("{root}/shared/reference/en15302"), format!("{root}/../shared/reference/en15302"), "/work/shared/reference/en15302".to_string()];
         let Some(dir) = candidates.iter().map(Path::new).find(|d| d.join("dr_E1.csv").is_file()) else {
             eprintln!("note: shared/reference/en15302 is absent, EN 15302 benchmark skipped");
             return;
@@ -962,13 +931,7 @@ mod tests {
                         // Annex F: ± min(0.05; 0.5 tan γe) about the reference result.
                         let band = (0.5 * expect).min(0.05);
                         let dev = c.tan_gamma_e - expect;
-                        assert!(
-                            dev.abs() <= band + 1e-12,
-                            "E{} ŷ = {:.1} mm: tan γe = {:.4}, reference {expect} ± {band}",
-                            case + 1,
-                            a / MM,
-                            c.tan_gamma_e
-                        );
+                        assert!(dev.abs() <= band + 1e-12, "E{} ŷ = {:.1} mm: tan γe = {:.4}, reference {expect} ± {band}", case + 1, a / MM, c.tan_gamma_e);
                         worst = worst.max(dev.abs());
                         checked += 1;
                         line += &format!(" {:.3}", c.tan_gamma_e);

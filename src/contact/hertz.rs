@@ -178,13 +178,13 @@ impl Hertz {
             return (1.0, 1.0, 1.0);
         }
         let ratio = (1.0 + c) / (1.0 - c); // B/A
-        // B/A grows monotonically with e; bisect on g = b/a ∈ (0, 1].
-        // f(g) = (E/g² − K)/(K − E) with modulus k = √(1 − g²) falls from ∞ to 1 as
-        // g = b/a rises to 1 (smaller g, more eccentric, gives larger B/A). Newton's
-        // method on it from Greenwood's b/a ≈ (A/B)^(2/3), kept inside a bracket that
-        // bisection narrows where a step would leave it: a few elliptic integrals
-        // instead of fifty bisections (the elastic contact calls this for every
-        // contact point at every evaluation).
+                                           // B/A grows monotonically with e; bisect on g = b/a ∈ (0, 1].
+                                           // f(g) = (E/g² − K)/(K − E) with modulus k = √(1 − g²) falls from ∞ to 1 as
+                                           // g = b/a rises to 1 (smaller g, more eccentric, gives larger B/A). Newton's
+                                           // method on it from Greenwood's b/a ≈ (A/B)^(2/3), kept inside a bracket that
+                                           // bisection narrows where a step would leave it: a few elliptic integrals
+                                           // instead of fifty bisections (the elastic contact calls this for every
+                                           // contact point at every evaluation).
         let f = |g: f64| -> (f64, f64) {
             let k = (1.0 - g * g).sqrt();
             let (kk, ee) = complete_elliptic(k);

@@ -43,15 +43,7 @@ pub struct Setup {
 
 impl Default for Setup {
     fn default() -> Self {
-        Setup {
-            gauge: 1.435,
-            gauge_height: 0.014,
-            flange_back: 1.360,
-            datum_offset: 0.070,
-            inclination: 0.025,
-            radius_left: 0.46,
-            radius_right: 0.46,
-        }
+        Setup { gauge: 1.435, gauge_height: 0.014, flange_back: 1.360, datum_offset: 0.070, inclination: 0.025, radius_left: 0.46, radius_right: 0.46 }
     }
 }
 
@@ -176,13 +168,7 @@ pub struct WheelRailPair {
 impl WheelRailPair {
     /// The pair from the wheel and rail profiles of each side (canonical, right-side
     /// form; module documentation).
-    pub fn new(
-        wheel_left: Profile,
-        wheel_right: Profile,
-        rail_left: &Profile,
-        rail_right: &Profile,
-        setup: Setup,
-    ) -> Result<Self, PairError> {
+    pub fn new(wheel_left: Profile, wheel_right: Profile, rail_left: &Profile, rail_right: &Profile, setup: Setup) -> Result<Self, PairError> {
         let positive = [
             ("gauge", setup.gauge),
             ("gauge height", setup.gauge_height),
@@ -199,10 +185,7 @@ impl WheelRailPair {
             return Err(PairError::Dimension(format!("rail inclination {} out of range (|tan α| < 0.2)", setup.inclination)));
         }
         if setup.flange_back >= setup.gauge {
-            return Err(PairError::Dimension(format!(
-                "flange back {} m must be smaller than the gauge {} m",
-                setup.flange_back, setup.gauge
-            )));
+            return Err(PairError::Dimension(format!("flange back {} m must be smaller than the gauge {} m", setup.flange_back, setup.gauge)));
         }
         for w in [&wheel_left, &wheel_right] {
             if w.kind() != Kind::Wheel {

@@ -166,9 +166,7 @@ pub enum Unsolved {
 impl fmt::Display for Unsolved {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
-            Unsolved::Constraint => {
-                f.write_str("no constraint contact to start from: Newton on z and roll found no pose with both wheels touching")
-            }
+            Unsolved::Constraint => f.write_str("no constraint contact to start from: Newton on z and roll found no pose with both wheels touching"),
             Unsolved::NoContact(side) => write!(f, "the {side} wheel has no penetrating point under load"),
             Unsolved::Load { left, right } => write!(
                 f,
@@ -176,10 +174,7 @@ impl fmt::Display for Unsolved {
                  height (sharing the load where a contact point jumps) left {left:.1} N on the left wheel and {right:.1} N \
                  on the right from the loads"
             ),
-            Unsolved::Height(side) => write!(
-                f,
-                "no height of the {side} wheel within 5 mm carries its load (Newton on z and roll had stalled before)"
-            ),
+            Unsolved::Height(side) => write!(f, "no height of the {side} wheel within 5 mm carries its load (Newton on z and roll had stalled before)"),
             Unsolved::Rolling(side) => write!(f, "no free-rolling speed of the {side} within ±50 % of V/r"),
             Unsolved::FixedPoint(miss) => write!(
                 f,
@@ -207,23 +202,14 @@ type Traction = Vec<(f64, f64)>;
 /// The ratio held for a point: that of the nearest point of the last pass within
 /// 3 mm along the wheel profile, else none (a point just come into contact).
 fn ratio(traction: &Traction, wheel_y: f64) -> f64 {
-    traction
-        .iter()
-        .filter(|(y, _)| (y - wheel_y).abs() < 3e-3)
-        .min_by(|a, b| (a.0 - wheel_y).abs().total_cmp(&(b.0 - wheel_y).abs()))
-        .map_or(0.0, |&(_, k)| k)
+    traction.iter().filter(|(y, _)| (y - wheel_y).abs() < 3e-3).min_by(|a, b| (a.0 - wheel_y).abs().total_cmp(&(b.0 - wheel_y).abs())).map_or(0.0, |&(_, k)| k)
 }
 
 /// The penetrating points of one wheel with their Hertz normal forces [N].
 type Loaded = Vec<(ContactPoint, f64)>;
 
 fn loaded(points: &WheelPoints, op: &Operating) -> Loaded {
-    points
-        .as_slice()
-        .iter()
-        .filter(|p| p.gap < 0.0)
-        .map(|p| (*p, hertz_normal(p, p.penetration(), op.wheel, op.rail).0))
-        .collect()
+    points.as_slice().iter().filter(|p| p.gap < 0.0).map(|p| (*p, hertz_normal(p, p.penetration(), op.wheel, op.rail).0)).collect()
 }
 
 /// Vertical force (1) carried by the loaded points of the wheel of side s, with the
@@ -562,8 +548,7 @@ pub fn solve(
         let radius = |side: usize| sides[side].0[0].0.radius;
         let spin = match rolling {
             Rolling::Axle => {
-                let w = root(|w| wheel(0, w).1 + wheel(1, w).1, op.speed / (0.5 * (radius(0) + radius(1))))
-                    .ok_or(Unsolved::Rolling("axle"))?;
+                let w = root(|w| wheel(0, w).1 + wheel(1, w).1, op.speed / (0.5 * (radius(0) + radius(1)))).ok_or(Unsolved::Rolling("axle"))?;
                 (w, w)
             }
             Rolling::Independent => (
@@ -684,8 +669,7 @@ mod tests {
     fn solved(name: &str, pair: &WheelRailPair, y: f64, guess: Option<Pose>) -> Result<QuasiStatic, String> {
         let (op, options) = (op(), SearchOptions::default());
         let c = constrained(pair, y, 0.0, guess, &options).unwrap_or_else(|| panic!("{name}: no contact at y = {y}"));
-        let q = solve(pair, y, &op, Rolling::Axle, &options, Some(c.pose), polach(&op))
-            .map_err(|e| format!("{name}: y = {:.4} mm: {e}", y * 1e3))?;
+        let q = solve(pair, y, &op, Rolling::Axle, &options, Some(c.pose), polach(&op)).map_err(|e| format!("{name}: y = {:.4} mm: {e}", y * 1e3))?;
         for (w, side) in [(&q.left, "left"), (&q.right, "right")] {
             assert!((w.force().z - op.load).abs() < 1e-5 * op.load, "{name} y = {y}: {side} Q = {}", w.force().z);
         }
@@ -753,7 +737,12 @@ mod tests {
                 }
                 last = change(&lo.1, &hi.1);
             }
-            assert!(last < 0.2 * first, "{name}: a force jumps by {last:.0} N of {first:.0} N between y = {} and {} without a jump of the contact point", lo.0, hi.0);
+            assert!(
+                last < 0.2 * first,
+                "{name}: a force jumps by {last:.0} N of {first:.0} N between y = {} and {} without a jump of the contact point",
+                lo.0,
+                hi.0
+            );
         }
         (jumps, steepest, off_grid)
     }
@@ -793,10 +782,7 @@ mod tests {
             handles.into_iter().map(|h| h.join().unwrap()).collect()
         });
         for ((name, _), (jumps, steepest, _)) in pairs.iter().zip(&results) {
-            eprintln!(
-                "{name}: {} rows converged, {jumps} jumps, largest change between neighbours otherwise {steepest:.0} N",
-                ys.len()
-            );
+            eprintln!("{name}: {} rows converged, {jumps} jumps, largest change between neighbours otherwise {steepest:.0} N", ys.len());
             // Steep on the flange (the wheelset rolls by milliradians per millimetre
             // there), but within a lateral stiffness of 10⁹ N/m over a step.
             assert!(*steepest < 1e9 * step, "{name}: a force changes by {steepest} N in {step} m without a jump");

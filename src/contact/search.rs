@@ -259,11 +259,7 @@ impl Locus<'_> {
             sin_angle: dzr * inv,
             cos_angle: inv,
             radius: rho,
-            curvature: Curvatures {
-                wheel_rolling: 1.0 / (rho * w1.sqrt()),
-                wheel_lateral: d2zw / (w1 * w1.sqrt()),
-                rail_lateral: -d2zr / (r1 * r1.sqrt()),
-            },
+            curvature: Curvatures { wheel_rolling: 1.0 / (rho * w1.sqrt()), wheel_lateral: d2zw / (w1 * w1.sqrt()), rail_lateral: -d2zr / (r1 * r1.sqrt()) },
             dgap_droll: dp.z - dzr * self.s * dp.y,
             dgap_dy: -dzr * self.s,
         })

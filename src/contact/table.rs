@@ -218,10 +218,7 @@ pub const TIP_MARGIN: f64 = 0.5e-3;
 pub fn flange_tip(wheel: &crate::profile::Profile) -> Option<f64> {
     let (y0, y1) = wheel.domain();
     let n = 2000;
-    let (i, _) = (0..=n)
-        .map(|i| wheel.z(y0 + (y1 - y0) * i as f64 / n as f64))
-        .enumerate()
-        .min_by(|a, b| a.1.total_cmp(&b.1))?;
+    let (i, _) = (0..=n).map(|i| wheel.z(y0 + (y1 - y0) * i as f64 / n as f64)).enumerate().min_by(|a, b| a.1.total_cmp(&b.1))?;
     (i > 0 && i < n).then(|| y0 + (y1 - y0) * i as f64 / n as f64)
 }
 
@@ -247,13 +244,7 @@ impl ContactTable {
     /// flange tip (a derailed wheel). Returns the table and whether it is complete
     /// (else the first lateral displacement left out). An error only when the
     /// centre itself has no contact.
-    pub fn build_within(
-        pair: &WheelRailPair,
-        y_min: f64,
-        y_max: f64,
-        step: f64,
-        options: &SearchOptions,
-    ) -> Result<(Self, Result<(), f64>), TableError> {
+    pub fn build_within(pair: &WheelRailPair, y_min: f64, y_max: f64, step: f64, options: &SearchOptions) -> Result<(Self, Result<(), f64>), TableError> {
         if !(y_min < y_max && step > 0.0 && y_min.is_finite() && y_max.is_finite() && step.is_finite()) {
             return Err(TableError::Grid(format!("contact table: need y_min < y_max and a positive step, got {y_min}, {y_max}, {step}")));
         }
@@ -264,9 +255,7 @@ impl ContactTable {
         let step = (y_max - y_min) / (n - 1) as f64;
         let ys: Vec<f64> = (0..n).map(|i| y_min + step * i as f64).collect();
         let tips = (flange_tip(&pair.left.wheel), flange_tip(&pair.right.wheel));
-        let on_running_surface = |r: &Row| {
-            tips.0.is_none_or(|t| r.left.wheel_y > t + TIP_MARGIN) && tips.1.is_none_or(|t| r.right.wheel_y > t + TIP_MARGIN)
-        };
+        let on_running_surface = |r: &Row| tips.0.is_none_or(|t| r.left.wheel_y > t + TIP_MARGIN) && tips.1.is_none_or(|t| r.right.wheel_y > t + TIP_MARGIN);
         // March outwards from the row nearest the centre, each row warm-started by its
         // neighbour: Newton then needs two or three iterations.
         let centre = ys.iter().enumerate().min_by(|a, b| a.1.abs().total_cmp(&b.1.abs())).map_or(0, |(i, _)| i);
@@ -468,7 +457,8 @@ mod tests {
         let mut worst: (f64, f64, f64) = (0.0, 0.0, 0.0);
         // Where the contact point jumps from tread to flange (the wheel coordinate
         // moves by millimetres between rows), and the roll turns sharply after it.
-        let jumps: Vec<f64> = table.rows().windows(2).enumerate().filter(|(_, w)| (w[1].left.wheel_y - w[0].left.wheel_y).abs() > 1e-3).map(|(i, _)| table.y(i)).collect();
+        let jumps: Vec<f64> =
+            table.rows().windows(2).enumerate().filter(|(_, w)| (w[1].left.wheel_y - w[0].left.wheel_y).abs() > 1e-3).map(|(i, _)| table.y(i)).collect();
         for k in 0..200 {
             // Off the grid, away from the jumps, where interpolation blends.
             let y = -9.9e-3 + 9.9e-5 * k as f64 + 1.7e-5;

@@ -105,13 +105,7 @@ pub fn fastsim(patch: &Patch, c: &Creepage, params: &FastsimParams, map: Option<
 }
 
 /// [`fastsim`] with the Kalker coefficients supplied.
-pub fn fastsim_with(
-    patch: &Patch,
-    k: &KalkerCoefficients,
-    c: &Creepage,
-    params: &FastsimParams,
-    mut map: Option<&mut SlipMap>,
-) -> FastsimResult {
+pub fn fastsim_with(patch: &Patch, k: &KalkerCoefficients, c: &Creepage, params: &FastsimParams, mut map: Option<&mut SlipMap>) -> FastsimResult {
     let (a, b) = (patch.a, patch.b);
     let nx = params.nx.max(2);
     let ny = params.ny.max(1);

@@ -91,12 +91,7 @@ impl KalkerCoefficients {
             let (v0, v1) = (in_poisson(c0, nu), in_poisson(c1, nu));
             v0 + t * (v1 - v0)
         };
-        KalkerCoefficients {
-            c11: lerp(&r0.c11, &r1.c11),
-            c22: lerp(&r0.c22, &r1.c22),
-            c23: lerp(&r0.c23, &r1.c23),
-            c33: lerp(&r0.c33, &r1.c33),
-        }
+        KalkerCoefficients { c11: lerp(&r0.c11, &r1.c11), c22: lerp(&r0.c22, &r1.c22), c23: lerp(&r0.c23, &r1.c23), c33: lerp(&r0.c33, &r1.c33) }
     }
 }
 
@@ -130,11 +125,7 @@ impl KalkerLinear {
 
     /// Kalker's linear law: Fx = −f11 ξx, Fy = −f22 ξy − f23 φ, Mz = f23 ξy − f33 φ.
     pub fn forces(&self, c: &Creepage) -> CreepForce {
-        CreepForce {
-            fx: -self.f11 * c.x,
-            fy: -self.f22 * c.y - self.f23 * c.spin,
-            mz: self.f23 * c.y - self.f33 * c.spin,
-        }
+        CreepForce { fx: -self.f11 * c.x, fy: -self.f22 * c.y - self.f23 * c.spin, mz: self.f23 * c.y - self.f33 * c.spin }
     }
 }
 

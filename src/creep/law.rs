@@ -107,9 +107,7 @@ impl Law {
         let k = *k;
         match self {
             Law::Linear => linear_of(patch, &k).forces(creepage),
-            Law::ShenHedrickElkins => {
-                shen_hedrick_elkins(linear_of(patch, &k).forces(creepage), patch.mu * patch.normal_force.max(0.0))
-            }
+            Law::ShenHedrickElkins => shen_hedrick_elkins(linear_of(patch, &k).forces(creepage), patch.mu * patch.normal_force.max(0.0)),
             Law::Polach(p) => polach_with(patch, &k, creepage, p),
             Law::Fastsim(p) => fastsim_with(patch, &k, creepage, p, None).force,
         }

@@ -49,14 +49,14 @@
 //! the frame follows the centreline and its forces act at the axle (no roll moment
 //! from the height of its centre of gravity).
 
+use crate::contact::elastic_table::ElasticTable;
 use crate::contact::hertz::{HertzContact, Material};
 use crate::contact::knife_edge::{ConicalKnifeEdge, WheelContact};
 use crate::contact::search::{wheelset_minima, ContactPoint, Pose, SearchOptions, WheelPoints};
-use crate::contact::elastic_table::ElasticTable;
 use crate::contact::table::flange_tip;
 use crate::contact::{ContactTable, Setup, WheelRailPair};
-use crate::profile::Profile;
 use crate::creep::{CreepForce, Creepage, KalkerCoefficients, Law, Patch};
+use crate::profile::Profile;
 use crate::solver::OdeSystem;
 use crate::track::irregularity::Irregularities;
 use crate::track::TrackCursor;
@@ -538,8 +538,7 @@ impl Wheelset<'_> {
             let shift = if g.unit.is_some() { side * c.radius * psi * c.sin_angle / c.cos_angle } else { 0.0 };
             let pos = Vector3::new(-g.lateral * tan_psi + shift, g.lateral, g.height);
             let slip = v_centre + w.cross(&pos);
-            let creepage =
-                Creepage { x: slip.dot(&t1) * inv_v_ref, y: slip.dot(&t2) * inv_v_ref, spin: w.dot(&n) * inv_v_ref };
+            let creepage = Creepage { x: slip.dot(&t1) * inv_v_ref, y: slip.dot(&t2) * inv_v_ref, spin: w.dot(&n) * inv_v_ref };
             Contact { n, t1, t2, arm: pos.cross(&n), arm_t1: pos.cross(&t1), arm_t2: pos.cross(&t2), creepage }
         };
         let left = wheel(&gl, 1.0);
@@ -552,11 +551,7 @@ impl Wheelset<'_> {
         //   m ÿ − n_Ly N_L − n_Ry N_R = r1
         //         n_Lz N_L + n_Rz N_R = r2
         //   I_x (dφ/dy) ÿ − (p_L×n_L)_x N_L − (p_R×n_R)_x N_R = r3
-        let inverse = inverse3([
-            [p.mass, -left.n.y, -right.n.y],
-            [0.0, left.n.z, right.n.z],
-            [p.ixx * roll_per_y, -left.arm.x, -right.arm.x],
-        ])?;
+        let inverse = inverse3([[p.mass, -left.n.y, -right.n.y], [0.0, left.n.z, right.n.z], [p.ixx * roll_per_y, -left.arm.x, -right.arm.x]])?;
         let solve = |r: [f64; 3]| inverse.map(|row| row[0] * r[0] + row[1] * r[1] + row[2] * r[2]);
         // Everything is linear in the creep forces: solve once without them, then add
         // each wheel's forces; the law needs the normal forces (friction limit, ellipse),
@@ -595,7 +590,11 @@ impl Wheelset<'_> {
             if pass == 2 {
                 let aitken = |x0: f64, x1: f64, x2: f64| {
                     let d = (x2 - x1) - (x1 - x0);
-                    if d.abs() > 1e-12 * n_static { x2 - (x2 - x1) * (x2 - x1) / d } else { x2 }
+                    if d.abs() > 1e-12 * n_static {
+                        x2 - (x2 - x1) * (x2 - x1) / d
+                    } else {
+                        x2
+                    }
                 };
                 let [(l0, r0), (l1, r1), (l2, r2)] = history;
                 (nl, nr) = (aitken(l0, l1, l2), aitken(r0, r1, r2));
@@ -612,9 +611,7 @@ impl Wheelset<'_> {
         // moment follows its absolute roll rate. (Creepages need only the relative
         // motion: the frame's roll moves centre and contact point alike.)
         let track_roll_rate = -v * tr.superelevation_rate / (p.rail_distance * tr.cos_cant);
-        let yaw_acc = (total_moment.z - 2.0 * p.kx * b2 * psi - 2.0 * p.cx * b2 * wpsi
-            - p.iyy * omega * (roll_rate + track_roll_rate))
-            / p.izz
+        let yaw_acc = (total_moment.z - 2.0 * p.kx * b2 * psi - 2.0 * p.cx * b2 * wpsi - p.iyy * omega * (roll_rate + track_roll_rate)) / p.izz
             - v * v * tr.curvature_rate;
         let omega_dot = (u.torque + total_moment.dot(&axle)) / p.iyy;
         let dx = in_plane(vy, acc, wpsi, yaw_acc, omega_dot, v);
@@ -722,8 +719,8 @@ impl Wheelset<'_> {
         let acc = (force.y + total_mass * fy_spec - 2.0 * p.ky * y - 2.0 * p.cy * vy) / p.mass;
         let acc_z = (force.z + total_mass * fz_spec) / p.mass;
         let acc_roll = (moment.x + p.iyy * omega * wz) / p.ixx;
-        let yaw_acc = (moment.z - 2.0 * p.kx * b2 * psi - 2.0 * p.cx * b2 * wpsi - p.iyy * omega * (vphi + track_roll_rate)) / p.izz
-            - v * v * tr.curvature_rate;
+        let yaw_acc =
+            (moment.z - 2.0 * p.kx * b2 * psi - 2.0 * p.cx * b2 * wpsi - p.iyy * omega * (vphi + track_roll_rate)) / p.izz - v * v * tr.curvature_rate;
         let omega_dot = (u.torque + moment.dot(&axle)) / p.iyy;
         let mut dx = in_plane(vy, acc, wpsi, yaw_acc, omega_dot, v);
         dx[Z] = vz;
@@ -936,4 +933,3 @@ mod tests {
         }
     }
 }
-

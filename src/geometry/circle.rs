@@ -53,11 +53,7 @@ mod tests {
         let circle = Circle::new(centre, 1200.0);
         for &s in &[0.0, 350.0, -1000.0, 5000.0] {
             let f = circle.frenet(s);
-            assert!(
-                (f.curvature - 1.0 / 1200.0).abs() < 1e-18,
-                "{}",
-                f.curvature
-            );
+            assert!((f.curvature - 1.0 / 1200.0).abs() < 1e-18, "{}", f.curvature);
             assert!(f.torsion.abs() < 1e-20);
             let r = circle.position(s);
             assert!(((r - centre).norm() - 1200.0).abs() < 1e-10);

@@ -21,10 +21,7 @@ pub struct Clothoid {
 impl Clothoid {
     /// Clothoid parameter A > 0 \[m\].
     pub fn new(parameter: f64) -> Self {
-        assert!(
-            parameter > 0.0 && parameter.is_finite(),
-            "clothoid parameter {parameter}"
-        );
+        assert!(parameter > 0.0 && parameter.is_finite(), "clothoid parameter {parameter}");
         Clothoid { parameter }
     }
 
@@ -60,12 +57,7 @@ impl SpaceCurve for Clothoid {
         let tangent = Vector3::new(cos, sin, 0.0);
         let left = Vector3::new(-sin, cos, 0.0);
         let kappa = s / a2;
-        CurveDerivatives {
-            r: Vector3::new(k * c, k * si, 0.0),
-            r_s: tangent,
-            r_ss: kappa * left,
-            r_sss: left / a2 - kappa * kappa * tangent,
-        }
+        CurveDerivatives { r: Vector3::new(k * c, k * si, 0.0), r_s: tangent, r_ss: kappa * left, r_sss: left / a2 - kappa * kappa * tangent }
     }
 }
 
@@ -103,15 +95,10 @@ mod tests {
         let clothoid = Clothoid::new(a);
         for &s in &[1.0, 25.0, 70.0, -40.0] {
             let q = (s / a).powi(2);
-            let x = s
-                * (1.0 - q * q / 40.0 + q.powi(4) / 3456.0 - q.powi(6) / 599040.0
-                    + q.powi(8) / 175472640.0);
+            let x = s * (1.0 - q * q / 40.0 + q.powi(4) / 3456.0 - q.powi(6) / 599040.0 + q.powi(8) / 175472640.0);
             let y = s * q / 6.0 * (1.0 - q * q / 56.0 + q.powi(4) / 7040.0 - q.powi(6) / 1612800.0);
             let r = clothoid.position(s);
-            assert!(
-                (r.x - x).abs() < 1e-12 * a && (r.y - y).abs() < 1e-12 * a,
-                "{s} {r:?}"
-            );
+            assert!((r.x - x).abs() < 1e-12 * a && (r.y - y).abs() < 1e-12 * a, "{s} {r:?}");
             assert!(r.z == 0.0);
         }
         // The spiral winds onto (A√π/2, A√π/2) (C(∞) = S(∞) = ½), within the radius

@@ -64,22 +64,10 @@ impl CurveDerivatives {
         let cross_norm = cross.norm();
         // r′ and r″ parallel to within rounding of their cross product: straight.
         if cross_norm <= 8.0 * f64::EPSILON * speed * self.r_ss.norm() {
-            return Frenet {
-                t,
-                n: Vector3::zeros(),
-                b: Vector3::zeros(),
-                curvature: 0.0,
-                torsion: 0.0,
-            };
+            return Frenet { t, n: Vector3::zeros(), b: Vector3::zeros(), curvature: 0.0, torsion: 0.0 };
         }
         let b = cross / cross_norm;
-        Frenet {
-            t,
-            n: b.cross(&t),
-            b,
-            curvature: cross_norm / (speed * speed * speed),
-            torsion: cross.dot(&self.r_sss) / (cross_norm * cross_norm),
-        }
+        Frenet { t, n: b.cross(&t), b, curvature: cross_norm / (speed * speed * speed), torsion: cross.dot(&self.r_sss) / (cross_norm * cross_norm) }
     }
 }
 
@@ -108,10 +96,7 @@ pub(crate) fn check_curve(curve: &dyn SpaceCurve, s: f64, h: f64, tol: f64) {
     let d = curve.derivatives(s);
     let (dp, dm) = (curve.derivatives(s + h), curve.derivatives(s - h));
     let close = |a: Vector3<f64>, b: Vector3<f64>, what: &str| {
-        assert!(
-            (a - b).norm() <= tol * (a.norm() + b.norm()) + 1e-9,
-            "{what} at s = {s}: {a:?} vs {b:?}"
-        );
+        assert!((a - b).norm() <= tol * (a.norm() + b.norm()) + 1e-9, "{what} at s = {s}: {a:?} vs {b:?}");
     };
     let diff = |p: Vector3<f64>, m: Vector3<f64>| (p - m) / (2.0 * h);
     close(d.r_s, diff(dp.r, dm.r), "r'");
@@ -133,11 +118,7 @@ pub(crate) fn check_curve(curve: &dyn SpaceCurve, s: f64, h: f64, tol: f64) {
     let (fp, fm) = (dp.frenet(), dm.frenet());
     let (k, tau) = (f.curvature, f.torsion);
     close(diff(fp.t, fm.t), v * k * f.n, "t' = v k n");
-    close(
-        diff(fp.n, fm.n),
-        v * (-k * f.t + tau * f.b),
-        "n' = v(-k t + tau b)",
-    );
+    close(diff(fp.n, fm.n), v * (-k * f.t + tau * f.b), "n' = v(-k t + tau b)");
     close(diff(fp.b, fm.b), -v * tau * f.n, "b' = -v tau n");
 }
 
@@ -208,21 +189,13 @@ mod tests {
     #[test]
     fn straight_convention() {
         // r″ parallel to r′ (a line traversed with acceleration): straight.
-        let d = CurveDerivatives {
-            r: Vector3::zeros(),
-            r_s: Vector3::new(1.0, 2.0, 3.0),
-            r_ss: Vector3::new(0.3, 0.6, 0.9),
-            r_sss: Vector3::new(1.0, 0.0, 0.0),
-        };
+        let d =
+            CurveDerivatives { r: Vector3::zeros(), r_s: Vector3::new(1.0, 2.0, 3.0), r_ss: Vector3::new(0.3, 0.6, 0.9), r_sss: Vector3::new(1.0, 0.0, 0.0) };
         let f = d.frenet();
         assert!(f.is_straight() && f.curvature == 0.0 && f.torsion == 0.0);
         assert!((f.t - Vector3::new(1.0, 2.0, 3.0) / 14f64.sqrt()).norm() < 1e-15);
         // A small genuine curvature is not mistaken for a straight line.
-        let d = CurveDerivatives {
-            r_ss: Vector3::new(1e-9, 0.0, 0.0),
-            r_s: Vector3::new(0.0, 1.0, 0.0),
-            ..d
-        };
+        let d = CurveDerivatives { r_ss: Vector3::new(1e-9, 0.0, 0.0), r_s: Vector3::new(0.0, 1.0, 0.0), ..d };
         let f = d.frenet();
         assert!(!f.is_straight() && (f.curvature - 1e-9).abs() < 1e-24);
     }

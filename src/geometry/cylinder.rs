@@ -14,10 +14,7 @@ pub struct Cylinder {
 
 impl Cylinder {
     pub fn new(radius: f64) -> Self {
-        assert!(
-            radius > 0.0 && radius.is_finite(),
-            "cylinder radius {radius}"
-        );
+        assert!(radius > 0.0 && radius.is_finite(), "cylinder radius {radius}");
         Cylinder { radius }
     }
 
@@ -51,10 +48,7 @@ mod tests {
         let cyl = Cylinder::new(0.3);
         for &(u, v) in &[(0.0, 0.0), (1.2, -0.5), (-2.7, 3.0)] {
             let c = cyl.curvature(u, v);
-            assert!(
-                c.k1.abs() < 1e-15 && (c.k2 - 1.0 / 0.3).abs() < 1e-14,
-                "{c:?}"
-            );
+            assert!(c.k1.abs() < 1e-15 && (c.k2 - 1.0 / 0.3).abs() < 1e-14, "{c:?}");
             assert!(c.gaussian.abs() < 1e-15 && (c.mean - 0.5 / 0.3).abs() < 1e-14);
             assert!((c.normal - Vector3::new(u.cos(), u.sin(), 0.0)).norm() < 1e-15);
             // Straight along the axis, curved round it.

@@ -155,10 +155,7 @@ mod tests {
     fn continuous_at_the_change_of_method() {
         let (c1, s1) = series(SERIES_LIMIT);
         let (c2, s2) = continued_fraction(SERIES_LIMIT);
-        assert!(
-            (c1 - c2).abs() < 2e-15 && (s1 - s2).abs() < 2e-15,
-            "{c1} {c2} {s1} {s2}"
-        );
+        assert!((c1 - c2).abs() < 2e-15 && (s1 - s2).abs() < 2e-15, "{c1} {c2} {s1} {s2}");
     }
 
     #[test]
@@ -172,27 +169,15 @@ mod tests {
             let g = (1.0 - 15.0 / (q * q)) / (PI * PI * x * x * x);
             let phase = 0.5 * q;
             let (c, s) = fresnel(x);
-            assert!(
-                (c - (0.5 + f * phase.sin() - g * phase.cos())).abs() < 1e-14,
-                "{x}"
-            );
-            assert!(
-                (s - (0.5 - f * phase.cos() - g * phase.sin())).abs() < 1e-14,
-                "{x}"
-            );
+            assert!((c - (0.5 + f * phase.sin() - g * phase.cos())).abs() < 1e-14, "{x}");
+            assert!((s - (0.5 - f * phase.cos() - g * phase.sin())).abs() < 1e-14, "{x}");
         }
         for &x in &[1e6, 1e9, 1e300, f64::INFINITY] {
             let (c, s) = fresnel(x);
             let bound = 1.0 / (PI * x) + 1e-16;
-            assert!(
-                (c - 0.5).abs() <= bound && (s - 0.5).abs() <= bound,
-                "{x}: {c} {s}"
-            );
+            assert!((c - 0.5).abs() <= bound && (s - 0.5).abs() <= bound, "{x}: {c} {s}");
             let (c, s) = fresnel(-x);
-            assert!(
-                (c + 0.5).abs() <= bound && (s + 0.5).abs() <= bound,
-                "{x}: {c} {s}"
-            );
+            assert!((c + 0.5).abs() <= bound && (s + 0.5).abs() <= bound, "{x}: {c} {s}");
         }
         let (c, s) = fresnel(f64::NAN);
         assert!(c.is_nan() && s.is_nan());

@@ -16,10 +16,7 @@ pub struct Helix {
 impl Helix {
     /// Radius a \[m\] and rise c [m per radian] of r(t) = (a cos t, a sin t, c t).
     pub fn new(radius: f64, rise: f64) -> Self {
-        assert!(
-            radius > 0.0 && radius.is_finite() && rise.is_finite(),
-            "helix {radius} {rise}"
-        );
+        assert!(radius > 0.0 && radius.is_finite() && rise.is_finite(), "helix {radius} {rise}");
         Helix { radius, rise }
     }
 
@@ -64,10 +61,7 @@ mod tests {
             for &s in &[0.0, 1.3, -4.1, 20.0] {
                 let f = helix.frenet(s);
                 assert!((f.curvature - a / w2).abs() < 1e-15 * a / w2, "{a} {c} {s}");
-                assert!(
-                    (f.torsion - c / w2).abs() < 1e-15 * (c / w2).abs(),
-                    "{a} {c} {s}"
-                );
+                assert!((f.torsion - c / w2).abs() < 1e-15 * (c / w2).abs(), "{a} {c} {s}");
                 // The normal points horizontally at the axis; the binormal is
                 // (c sin t, −c cos t, a)/√(a² + c²).
                 let t = s / w2.sqrt();

@@ -16,14 +16,8 @@ impl Line {
     /// The line through `origin` along `direction` (normalised here; must not be zero).
     pub fn new(origin: Vector3<f64>, direction: Vector3<f64>) -> Self {
         let norm = direction.norm();
-        assert!(
-            norm > 0.0 && norm.is_finite(),
-            "line direction {direction:?}"
-        );
-        Line {
-            origin,
-            direction: direction / norm,
-        }
+        assert!(norm > 0.0 && norm.is_finite(), "line direction {direction:?}");
+        Line { origin, direction: direction / norm }
     }
 
     pub fn origin(&self) -> Vector3<f64> {
@@ -38,12 +32,7 @@ impl Line {
 
 impl SpaceCurve for Line {
     fn derivatives(&self, s: f64) -> CurveDerivatives {
-        CurveDerivatives {
-            r: self.origin + s * self.direction,
-            r_s: self.direction,
-            r_ss: Vector3::zeros(),
-            r_sss: Vector3::zeros(),
-        }
+        CurveDerivatives { r: self.origin + s * self.direction, r_s: self.direction, r_ss: Vector3::zeros(), r_sss: Vector3::zeros() }
     }
 }
 

@@ -46,10 +46,7 @@ pub use line::Line;
 pub use revolution::{Profile, SurfaceOfRevolution};
 pub use sphere::Sphere;
 pub use spline::{CubicSpline, Cursor, EndCondition, SplineError};
-pub use surface::{
-    Curvature, FirstFundamentalForm, SecondFundamentalForm, Surface, SurfaceDerivatives,
-    TangentPlane,
-};
+pub use surface::{Curvature, FirstFundamentalForm, SecondFundamentalForm, Surface, SurfaceDerivatives, TangentPlane};
 pub use torus::Torus;
 
 /// Deterministic values in [−1, 1) for the tests (a linear congruential generator).

@@ -79,21 +79,9 @@ mod tests {
     #[test]
     fn meridian_and_parallel_closed_forms() {
         // A wheel-like profile: radius 0.46 m with a lateral cubic.
-        let profile = |y: f64| {
-            (
-                0.46 - 0.05 * y + 0.8 * y * y - 3.0 * y * y * y,
-                -0.05 + 1.6 * y - 9.0 * y * y,
-                1.6 - 18.0 * y,
-            )
-        };
+        let profile = |y: f64| (0.46 - 0.05 * y + 0.8 * y * y - 3.0 * y * y * y, -0.05 + 1.6 * y - 9.0 * y * y, 1.6 - 18.0 * y);
         let wheel = SurfaceOfRevolution::new(profile);
-        for &(u, v) in &[
-            (0.0, 0.0),
-            (0.03, 0.0),
-            (-0.05, 0.4),
-            (0.07, -2.0),
-            (0.02, 3.0),
-        ] {
+        for &(u, v) in &[(0.0, 0.0), (0.03, 0.0), (-0.05, 0.4), (0.07, -2.0), (0.02, 3.0)] {
             let (rho, d1, d2) = profile(u);
             let q = 1.0 + d1 * d1;
             let meridian = -d2 / q.powf(1.5);
@@ -134,10 +122,7 @@ mod tests {
         // Cylinder of radius a.
         let a = 0.46;
         let cyl = SurfaceOfRevolution::new(move |_: f64| (a, 0.0, 0.0));
-        let (c, e) = (
-            cyl.curvature(0.1, 0.7),
-            Cylinder::new(a).curvature(0.7, 0.1),
-        );
+        let (c, e) = (cyl.curvature(0.1, 0.7), Cylinder::new(a).curvature(0.7, 0.1));
         assert!((c.k1 - e.k1).abs() < 1e-15 && (c.k2 - e.k2).abs() < 1e-14);
         assert!((c.k2 - 1.0 / a).abs() < 1e-14 && c.k1.abs() < 1e-15);
         check_surface(&cyl, 0.1, 0.7, 1e-5, 1e-7);
@@ -150,10 +135,7 @@ mod tests {
         for &u in &[0.0, 0.2, -0.35] {
             let c = sphere.curvature(u, 1.1);
             let e = Sphere::new(a).curvature(0.3, (u / a).asin());
-            assert!(
-                (c.k1 - 1.0 / a).abs() < 1e-13 && (c.k2 - 1.0 / a).abs() < 1e-13,
-                "{c:?}"
-            );
+            assert!((c.k1 - 1.0 / a).abs() < 1e-13 && (c.k2 - 1.0 / a).abs() < 1e-13, "{c:?}");
             assert!((c.gaussian - e.gaussian).abs() < 1e-12 && (c.mean - e.mean).abs() < 1e-13);
             check_surface(&sphere, u, 1.1, 1e-5, 1e-7);
         }
@@ -175,17 +157,11 @@ mod tests {
             let phi = (u / r).asin(); // tube angle from the outer equator
             let e = torus.curvature(0.0, phi);
             let c = outer.curvature(u, 0.5);
-            assert!(
-                (c.k1 - e.k1).abs() < 1e-13 && (c.k2 - e.k2).abs() < 1e-13,
-                "{u}"
-            );
+            assert!((c.k1 - e.k1).abs() < 1e-13 && (c.k2 - e.k2).abs() < 1e-13, "{u}");
             assert!((c.gaussian - torus.gaussian_curvature(0.0, phi)).abs() < 1e-12);
             let e = torus.curvature(0.0, std::f64::consts::PI - phi);
             let c = inner.curvature(u, 0.5);
-            assert!(
-                (c.k1 + e.k2).abs() < 1e-13 && (c.k2 + e.k1).abs() < 1e-13,
-                "{u}"
-            );
+            assert!((c.k1 + e.k2).abs() < 1e-13 && (c.k2 + e.k1).abs() < 1e-13, "{u}");
             assert!((c.gaussian - e.gaussian).abs() < 1e-12 && (c.mean + e.mean).abs() < 1e-13);
             check_surface(&outer, u, 0.5, 1e-5, 1e-7);
             check_surface(&inner, u, 0.5, 1e-5, 1e-7);
@@ -216,10 +192,7 @@ mod tests {
         let bound = 3.0 / 8.0 * h * h * 3.0 * a * a * (a * a + 0.04) / end.powi(7);
         for &u in &[0.0, 0.0125, -0.0437, 0.08] {
             let c = crown.curvature(u, 0.0);
-            assert!(
-                (c.k1 - 1.0 / a).abs() < bound && (c.k2 - 1.0 / a).abs() < bound,
-                "{c:?}"
-            );
+            assert!((c.k1 - 1.0 / a).abs() < bound && (c.k2 - 1.0 / a).abs() < bound, "{c:?}");
             assert!((c.k1 - 1.0 / a).abs() > 1e-9, "the spline is not exact");
         }
         check_surface(&crown, 0.0123, 0.2, 1e-6, 1e-6);

@@ -51,9 +51,7 @@ impl<'a> Reinsch<'a> {
         let inv: Vec<f64> = h.iter().map(|h| 1.0 / h).collect();
         // Column j of Q (interior node j + 1): rows j, j + 1, j + 2.
         let q = |j: usize| [inv[j], -inv[j] - inv[j + 1], inv[j + 1]];
-        let qty = (0..k)
-            .map(|j| (y[j + 2] - y[j + 1]) * inv[j + 1] - (y[j + 1] - y[j]) * inv[j])
-            .collect();
+        let qty = (0..k).map(|j| (y[j + 2] - y[j + 1]) * inv[j + 1] - (y[j + 1] - y[j]) * inv[j]).collect();
         let r_diag = (0..k).map(|j| (h[j] + h[j + 1]) / 3.0).collect();
         let r_off = (0..k.saturating_sub(1)).map(|j| h[j + 1] / 6.0).collect();
         let mut t0 = vec![0.0; k];
@@ -71,26 +69,14 @@ impl<'a> Reinsch<'a> {
                 t2[j] = c[2] * d[0] / w[j + 2];
             }
         }
-        Reinsch {
-            x,
-            y,
-            w,
-            h,
-            qty,
-            r: (r_diag, r_off),
-            t: (t0, t1, t2),
-        }
+        Reinsch { x, y, w, h, qty, r: (r_diag, r_off), t: (t0, t1, t2) }
     }
 
     /// Factors αR + βT and solves it for Qᵀy: (factors, u).
     fn solve(&self, alpha: f64, beta: f64) -> (PentadiagonalLdl, Vec<f64>) {
         let k = self.qty.len();
-        let a: Vec<f64> = (0..k)
-            .map(|j| alpha * self.r.0[j] + beta * self.t.0[j])
-            .collect();
-        let b: Vec<f64> = (0..k.saturating_sub(1))
-            .map(|j| alpha * self.r.1[j] + beta * self.t.1[j])
-            .collect();
+        let a: Vec<f64> = (0..k).map(|j| alpha * self.r.0[j] + beta * self.t.0[j]).collect();
+        let b: Vec<f64> = (0..k.saturating_sub(1)).map(|j| alpha * self.r.1[j] + beta * self.t.1[j]).collect();
         let c: Vec<f64> = self.t.2.iter().map(|t| beta * t).collect();
         let ldl = PentadiagonalLdl::factor(&a, &b, &c)
             .expect("the profile's points are too dense or too irregular to be smoothed (the smoothing spline's system is not positive definite in floating point): thin the points or check their units");
@@ -127,9 +113,7 @@ impl<'a> Reinsch<'a> {
     /// The spline for the solution u of (αR + βT)u = Qᵀy: γ = αu, g = y − βW⁻¹Qu.
     fn spline(&self, u: &[f64], alpha: f64, beta: f64) -> CubicSpline {
         let qu = self.q_times(u);
-        let g = (0..self.x.len())
-            .map(|i| self.y[i] - beta * qu[i] / self.w[i])
-            .collect();
+        let g = (0..self.x.len()).map(|i| self.y[i] - beta * qu[i] / self.w[i]).collect();
         let mut m = vec![0.0; self.x.len()];
         for (j, uj) in u.iter().enumerate() {
             m[j + 1] = alpha * uj;
@@ -164,10 +148,7 @@ impl<'a> Reinsch<'a> {
 /// Weights (or tolerances): as many as nodes, positive and finite.
 fn validate_weights(n: usize, w: &[f64]) -> Result<(), SplineError> {
     if w.len() != n {
-        return Err(SplineError::LengthMismatch {
-            nodes: n,
-            data: w.len(),
-        });
+        return Err(SplineError::LengthMismatch { nodes: n, data: w.len() });
     }
     match w.iter().position(|w| !(*w > 0.0 && w.is_finite())) {
         Some(i) => Err(SplineError::BadWeight(i)),
@@ -179,12 +160,7 @@ impl CubicSpline {
     /// Reinsch's smoothing spline minimising Σ wᵢ(yᵢ − s(xᵢ))² + λ∫s″² for the
     /// weights `weights` (> 0) and `lambda` in [0, ∞]; `f64::INFINITY` gives the
     /// weighted least-squares straight line (module documentation).
-    pub fn smoothing(
-        x: &[f64],
-        y: &[f64],
-        weights: &[f64],
-        lambda: f64,
-    ) -> Result<Self, SplineError> {
+    pub fn smoothing(x: &[f64], y: &[f64], weights: &[f64], lambda: f64) -> Result<Self, SplineError> {
         validate(x, y)?;
         validate_weights(x.len(), weights)?;
         if lambda.is_nan() || lambda < 0.0 {
@@ -195,11 +171,7 @@ impl CubicSpline {
         }
         let problem = Reinsch::new(x, y, weights);
         // (R + λT)γ = Qᵀy for λ ≤ 1, (pR + T)u = Qᵀy with p = 1/λ beyond.
-        let (alpha, beta) = if lambda <= 1.0 {
-            (1.0, lambda)
-        } else {
-            (1.0 / lambda, 1.0)
-        };
+        let (alpha, beta) = if lambda <= 1.0 { (1.0, lambda) } else { (1.0 / lambda, 1.0) };
         let (_, u) = problem.solve(alpha, beta);
         Ok(problem.spline(&u, alpha, beta))
     }
@@ -208,12 +180,7 @@ impl CubicSpline {
     /// among those with Σ((yᵢ − s(xᵢ))/δyᵢ)² ≤ `bound`, for the tolerances `dy` (> 0).
     /// Returns the spline and its λ (∞ when the straight line already fits within
     /// the bound, 0 for `bound` = 0).
-    pub fn smoothing_within(
-        x: &[f64],
-        y: &[f64],
-        dy: &[f64],
-        bound: f64,
-    ) -> Result<(Self, f64), SplineError> {
+    pub fn smoothing_within(x: &[f64], y: &[f64], dy: &[f64], bound: f64) -> Result<(Self, f64), SplineError> {
         validate(x, y)?;
         validate_weights(x.len(), dy)?;
         if !(bound >= 0.0 && bound.is_finite()) {
@@ -264,15 +231,9 @@ mod tests {
     use crate::geometry::test_noise as noise;
 
     fn data(n: usize) -> (Vec<f64>, Vec<f64>, Vec<f64>) {
-        let x: Vec<f64> = (0..n)
-            .map(|i| i as f64 * 0.4 + 0.1 * (i as f64).sin())
-            .collect();
+        let x: Vec<f64> = (0..n).map(|i| i as f64 * 0.4 + 0.1 * (i as f64).sin()).collect();
         let e = noise(11, n);
-        let y: Vec<f64> = x
-            .iter()
-            .zip(&e)
-            .map(|(x, e)| (0.7 * x).sin() + 0.2 * e)
-            .collect();
+        let y: Vec<f64> = x.iter().zip(&e).map(|(x, e)| (0.7 * x).sin() + 0.2 * e).collect();
         let w: Vec<f64> = (0..n).map(|i| 1.0 + 0.5 * (i as f64 * 0.9).cos()).collect();
         (x, y, w)
     }
@@ -280,11 +241,7 @@ mod tests {
     /// The weighted least-squares line a + b x, from the normal equations.
     fn least_squares_line(x: &[f64], y: &[f64], w: &[f64]) -> (f64, f64) {
         let sum = |f: &dyn Fn(usize) -> f64| (0..x.len()).map(f).sum::<f64>();
-        let (s0, s1, s2) = (
-            sum(&|i| w[i]),
-            sum(&|i| w[i] * x[i]),
-            sum(&|i| w[i] * x[i] * x[i]),
-        );
+        let (s0, s1, s2) = (sum(&|i| w[i]), sum(&|i| w[i] * x[i]), sum(&|i| w[i] * x[i] * x[i]));
         let (t0, t1) = (sum(&|i| w[i] * y[i]), sum(&|i| w[i] * x[i] * y[i]));
         let det = s0 * s2 - s1 * s1;
         ((t0 * s2 - s1 * t1) / det, (s0 * t1 - s1 * t0) / det)
@@ -298,15 +255,11 @@ mod tests {
         for k in 0..=200 {
             let t = 10.0 * k as f64 / 200.0;
             let (a, b) = (s.evaluate(t), natural.evaluate(t));
-            assert!(
-                (a.0 - b.0).abs() < 1e-13 && (a.1 - b.1).abs() < 1e-12 && (a.2 - b.2).abs() < 1e-11
-            );
+            assert!((a.0 - b.0).abs() < 1e-13 && (a.1 - b.1).abs() < 1e-12 && (a.2 - b.2).abs() < 1e-11);
         }
         // Small λ: within O(λ) of the interpolant.
         let near = CubicSpline::smoothing(&x, &y, &w, 1e-8).unwrap();
-        let dev = (0..x.len())
-            .map(|i| (near.values()[i] - y[i]).abs())
-            .fold(0.0, f64::max);
+        let dev = (0..x.len()).map(|i| (near.values()[i] - y[i]).abs()).fold(0.0, f64::max);
         assert!(dev > 0.0 && dev < 1e-6, "{dev}");
     }
 
@@ -323,9 +276,7 @@ mod tests {
         // Large finite λ: the distance to the line falls like 1/λ.
         let dist = |lambda: f64| {
             let s = CubicSpline::smoothing(&x, &y, &w, lambda).unwrap();
-            (0..x.len())
-                .map(|i| (s.values()[i] - (a + b * x[i])).abs())
-                .fold(0.0, f64::max)
+            (0..x.len()).map(|i| (s.values()[i] - (a + b * x[i])).abs()).fold(0.0, f64::max)
         };
         let (d1, d2) = (dist(1e6), dist(1e7));
         assert!(d1 < 1e-3 && (d1 / d2 - 10.0).abs() < 0.5, "{d1} {d2}");
@@ -338,16 +289,10 @@ mod tests {
         let (x, y, w) = data(15);
         let lambda = 0.3;
         let objective = |s: &CubicSpline| {
-            let fit: f64 = (0..x.len())
-                .map(|i| w[i] * (y[i] - s.values()[i]).powi(2))
-                .sum();
+            let fit: f64 = (0..x.len()).map(|i| w[i] * (y[i] - s.values()[i]).powi(2)).sum();
             // ∫ s″² exactly: s″ is linear on each interval.
             let m = s.second_derivatives();
-            let bend: f64 = (0..x.len() - 1)
-                .map(|i| {
-                    (x[i + 1] - x[i]) * (m[i] * m[i] + m[i] * m[i + 1] + m[i + 1] * m[i + 1]) / 3.0
-                })
-                .sum();
+            let bend: f64 = (0..x.len() - 1).map(|i| (x[i + 1] - x[i]) * (m[i] * m[i] + m[i] * m[i + 1] + m[i + 1] * m[i + 1]) / 3.0).sum();
             fit + lambda * bend
         };
         let best = CubicSpline::smoothing(&x, &y, &w, lambda).unwrap();
@@ -367,19 +312,13 @@ mod tests {
         // Reinsch's bound S = n the spline is much closer to sin than the data.
         let n = 201;
         let sigma = 0.05;
-        let x: Vec<f64> = (0..n)
-            .map(|i| 2.0 * std::f64::consts::PI * i as f64 / (n - 1) as f64)
-            .collect();
+        let x: Vec<f64> = (0..n).map(|i| 2.0 * std::f64::consts::PI * i as f64 / (n - 1) as f64).collect();
         let e = noise(42, n);
-        let y: Vec<f64> = (0..n)
-            .map(|i| x[i].sin() + sigma * 3f64.sqrt() * e[i])
-            .collect();
+        let y: Vec<f64> = (0..n).map(|i| x[i].sin() + sigma * 3f64.sqrt() * e[i]).collect();
         let dy = vec![sigma; n];
         let (s, lambda) = CubicSpline::smoothing_within(&x, &y, &dy, n as f64).unwrap();
         assert!(lambda > 0.0 && lambda.is_finite());
-        let fit: f64 = (0..n)
-            .map(|i| ((y[i] - s.values()[i]) / sigma).powi(2))
-            .sum();
+        let fit: f64 = (0..n).map(|i| ((y[i] - s.values()[i]) / sigma).powi(2)).sum();
         assert!((fit - n as f64).abs() < 1e-9 * n as f64, "{fit}");
         // The same λ through the other constructor gives the same spline.
         let w = vec![1.0 / (sigma * sigma); n];
@@ -398,11 +337,7 @@ mod tests {
         };
         let data_rms = (0..n).map(|i| (y[i] - x[i].sin()).powi(2)).sum::<f64>() / n as f64;
         let smooth_rms = rms(&|t| s.value(t));
-        assert!(
-            smooth_rms < 0.35 * data_rms.sqrt(),
-            "{smooth_rms} vs {}",
-            data_rms.sqrt()
-        );
+        assert!(smooth_rms < 0.35 * data_rms.sqrt(), "{smooth_rms} vs {}", data_rms.sqrt());
         // Its slope is close to cos, where the interpolant's is not.
         let interpolant = CubicSpline::natural(&x, &y).unwrap();
         let slope_err = |sp: &CubicSpline| {
@@ -421,9 +356,7 @@ mod tests {
         let (x, y, w) = data(20);
         let dy: Vec<f64> = w.iter().map(|w| 1.0 / w.sqrt()).collect();
         let (a, b) = least_squares_line(&x, &y, &w);
-        let line_fit: f64 = (0..x.len())
-            .map(|i| w[i] * (y[i] - a - b * x[i]).powi(2))
-            .sum();
+        let line_fit: f64 = (0..x.len()).map(|i| w[i] * (y[i] - a - b * x[i]).powi(2)).sum();
         // A bound the straight line meets: the line.
         let (s, lambda) = CubicSpline::smoothing_within(&x, &y, &dy, 1.01 * line_fit).unwrap();
         assert!(lambda == f64::INFINITY && (s.value(3.0) - (a + 3.0 * b)).abs() < 1e-12);
@@ -433,37 +366,20 @@ mod tests {
         // In between: the bound is met with equality.
         for frac in [0.9, 0.3, 0.01] {
             let (s, _) = CubicSpline::smoothing_within(&x, &y, &dy, frac * line_fit).unwrap();
-            let fit: f64 = (0..x.len())
-                .map(|i| w[i] * (y[i] - s.values()[i]).powi(2))
-                .sum();
-            assert!(
-                (fit - frac * line_fit).abs() < 1e-10 * line_fit,
-                "{frac}: {fit}"
-            );
+            let fit: f64 = (0..x.len()).map(|i| w[i] * (y[i] - s.values()[i]).powi(2)).sum();
+            assert!((fit - frac * line_fit).abs() < 1e-10 * line_fit, "{frac}: {fit}");
         }
     }
 
     #[test]
     fn bad_input() {
         let (x, y, w) = data(6);
-        assert_eq!(
-            CubicSpline::smoothing(&x, &y, &w, -1.0),
-            Err(SplineError::BadSmoothing(-1.0))
-        );
-        assert!(matches!(
-            CubicSpline::smoothing(&x, &y, &w, f64::NAN),
-            Err(SplineError::BadSmoothing(_))
-        ));
+        assert_eq!(CubicSpline::smoothing(&x, &y, &w, -1.0), Err(SplineError::BadSmoothing(-1.0)));
+        assert!(matches!(CubicSpline::smoothing(&x, &y, &w, f64::NAN), Err(SplineError::BadSmoothing(_))));
         let mut bad = w.clone();
         bad[3] = 0.0;
-        assert_eq!(
-            CubicSpline::smoothing(&x, &y, &bad, 1.0),
-            Err(SplineError::BadWeight(3))
-        );
-        assert_eq!(
-            CubicSpline::smoothing(&x, &y, &w[..5], 1.0),
-            Err(SplineError::LengthMismatch { nodes: 6, data: 5 })
-        );
+        assert_eq!(CubicSpline::smoothing(&x, &y, &bad, 1.0), Err(SplineError::BadWeight(3)));
+        assert_eq!(CubicSpline::smoothing(&x, &y, &w[..5], 1.0), Err(SplineError::LengthMismatch { nodes: 6, data: 5 }));
         assert!(CubicSpline::smoothing_within(&x, &y, &w, f64::INFINITY).is_err());
         // Two nodes: the line through them, whatever λ.
         let s = CubicSpline::smoothing(&[0.0, 2.0], &[1.0, 5.0], &[1.0, 3.0], 10.0).unwrap();

@@ -50,10 +50,7 @@ mod tests {
         let sphere = Sphere::new(2.5);
         for &(u, v) in &[(0.0, 0.0), (0.8, 0.6), (-2.0, -1.2), (3.0, 1.4)] {
             let c = sphere.curvature(u, v);
-            assert!(
-                (c.k1 - 0.4).abs() < 1e-14 && (c.k2 - 0.4).abs() < 1e-14,
-                "{c:?}"
-            );
+            assert!((c.k1 - 0.4).abs() < 1e-14 && (c.k2 - 0.4).abs() < 1e-14, "{c:?}");
             assert!((c.gaussian - 0.16).abs() < 1e-14 && (c.mean - 0.4).abs() < 1e-14);
             let r = sphere.position(u, v);
             assert!((r.norm() - 2.5).abs() < 1e-14);

@@ -97,28 +97,13 @@ impl CubicSpline {
     }
 
     /// The clamped (complete) interpolating spline with end slopes s′(x₀), s′(xₙ).
-    pub fn clamped(
-        x: &[f64],
-        y: &[f64],
-        slope_start: f64,
-        slope_end: f64,
-    ) -> Result<Self, SplineError> {
-        Self::interpolating(
-            x,
-            y,
-            EndCondition::Clamped(slope_start),
-            EndCondition::Clamped(slope_end),
-        )
+    pub fn clamped(x: &[f64], y: &[f64], slope_start: f64, slope_end: f64) -> Result<Self, SplineError> {
+        Self::interpolating(x, y, EndCondition::Clamped(slope_start), EndCondition::Clamped(slope_end))
     }
 
     /// The interpolating spline through (xᵢ, yᵢ) with the given end conditions
     /// (system of the module documentation).
-    pub fn interpolating(
-        x: &[f64],
-        y: &[f64],
-        start: EndCondition,
-        end: EndCondition,
-    ) -> Result<Self, SplineError> {
+    pub fn interpolating(x: &[f64], y: &[f64], start: EndCondition, end: EndCondition) -> Result<Self, SplineError> {
         validate(x, y)?;
         let n = x.len();
         for (cond, index) in [(start, 0), (end, n)] {
@@ -170,12 +155,7 @@ impl CubicSpline {
                 [y[i], b, 0.5 * m[i], (m[i + 1] - m[i]) / (6.0 * h)]
             })
             .collect();
-        CubicSpline {
-            x,
-            y,
-            m,
-            coefficients,
-        }
+        CubicSpline { x, y, m, coefficients }
     }
 
     /// The nodes x₀ < … < xₙ.
@@ -215,11 +195,7 @@ impl CubicSpline {
     fn evaluate_on(&self, i: usize, x: f64) -> (f64, f64, f64) {
         let [c0, c1, c2, c3] = self.coefficients[i];
         let t = x - self.x[i];
-        (
-            c0 + t * (c1 + t * (c2 + t * c3)),
-            c1 + t * (2.0 * c2 + 3.0 * t * c3),
-            2.0 * c2 + 6.0 * t * c3,
-        )
+        (c0 + t * (c1 + t * (c2 + t * c3)), c1 + t * (2.0 * c2 + 3.0 * t * c3), 2.0 * c2 + 6.0 * t * c3)
     }
 
     /// (s(x), s′(x), s″(x)).
@@ -264,10 +240,7 @@ pub(crate) fn validate(x: &[f64], y: &[f64]) -> Result<(), SplineError> {
         return Err(SplineError::TooFewNodes(x.len()));
     }
     if y.len() != x.len() {
-        return Err(SplineError::LengthMismatch {
-            nodes: x.len(),
-            data: y.len(),
-        });
+        return Err(SplineError::LengthMismatch { nodes: x.len(), data: y.len() });
     }
     if let Some(i) = (0..x.len()).find(|&i| !x[i].is_finite() || !y[i].is_finite()) {
         return Err(SplineError::NotFinite(i));
@@ -284,21 +257,13 @@ mod tests {
 
     /// Unevenly spaced nodes on [a, b]: a + (b − a)(k + 0.3 sin k)/n-ish, increasing.
     fn uneven(a: f64, b: f64, n: usize) -> Vec<f64> {
-        let raw: Vec<f64> = (0..=n)
-            .map(|k| k as f64 + 0.3 * (1.7 * k as f64).sin())
-            .collect();
+        let raw: Vec<f64> = (0..=n).map(|k| k as f64 + 0.3 * (1.7 * k as f64).sin()).collect();
         let (lo, hi) = (raw[0], raw[n]);
-        raw.iter()
-            .map(|r| a + (b - a) * (r - lo) / (hi - lo))
-            .collect()
+        raw.iter().map(|r| a + (b - a) * (r - lo) / (hi - lo)).collect()
     }
 
     fn cubic(x: f64) -> (f64, f64, f64) {
-        (
-            2.0 - 1.5 * x + 0.7 * x * x - 0.3 * x * x * x,
-            -1.5 + 1.4 * x - 0.9 * x * x,
-            1.4 - 1.8 * x,
-        )
+        (2.0 - 1.5 * x + 0.7 * x * x - 0.3 * x * x * x, -1.5 + 1.4 * x - 0.9 * x * x, 1.4 - 1.8 * x)
     }
 
     #[test]
@@ -369,36 +334,19 @@ mod tests {
         // both ends so that the natural end conditions are exact too. Error ratios on
         // halving h: 2⁴ = 16 for s, 2³ = 8 for s′, 2² = 4 for s″.
         let build = |n: usize, natural: bool| {
-            let (a, b) = if natural {
-                (0.0, std::f64::consts::PI)
-            } else {
-                (0.0, 3.0)
-            };
+            let (a, b) = if natural { (0.0, std::f64::consts::PI) } else { (0.0, 3.0) };
             let x: Vec<f64> = (0..=n).map(|k| a + (b - a) * k as f64 / n as f64).collect();
             let y: Vec<f64> = x.iter().map(|x| x.sin()).collect();
-            let s = if natural {
-                CubicSpline::natural(&x, &y)
-            } else {
-                CubicSpline::clamped(&x, &y, a.cos(), b.cos())
-            };
+            let s = if natural { CubicSpline::natural(&x, &y) } else { CubicSpline::clamped(&x, &y, a.cos(), b.cos()) };
             sine_errors(&s.unwrap(), a, b)
         };
         for natural in [false, true] {
             let coarse = build(16, natural);
             let fine = build(32, natural);
             let ratio: Vec<f64> = (0..3).map(|k| coarse[k] / fine[k]).collect();
-            assert!(
-                (ratio[0] - 16.0).abs() < 1.0,
-                "s ratio {ratio:?} natural {natural}"
-            );
-            assert!(
-                (ratio[1] - 8.0).abs() < 0.5,
-                "s' ratio {ratio:?} natural {natural}"
-            );
-            assert!(
-                (ratio[2] - 4.0).abs() < 0.25,
-                "s'' ratio {ratio:?} natural {natural}"
-            );
+            assert!((ratio[0] - 16.0).abs() < 1.0, "s ratio {ratio:?} natural {natural}");
+            assert!((ratio[1] - 8.0).abs() < 0.5, "s' ratio {ratio:?} natural {natural}");
+            assert!((ratio[2] - 4.0).abs() < 0.25, "s'' ratio {ratio:?} natural {natural}");
         }
         // The clamped spline within the classical bound (5/384) h⁴ max|f⁗|
         // (Hall & Meyer 1976), here max|sin⁗| = 1.
@@ -417,18 +365,7 @@ mod tests {
         let mut queries: Vec<f64> = (0..500).map(|k| -0.5 + 11.0 * k as f64 / 499.0).collect();
         queries.extend(queries.clone().iter().rev());
         // From just below a node onto it: the node belongs to the interval above.
-        queries.extend([
-            3.3,
-            9.99,
-            0.0,
-            10.0,
-            -4.0,
-            20.0,
-            x[7],
-            x[8] - 1e-15,
-            x[8],
-            x[30],
-        ]);
+        queries.extend([3.3, 9.99, 0.0, 10.0, -4.0, 20.0, x[7], x[8] - 1e-15, x[8], x[30]]);
         for &q in &queries {
             let fast = s.evaluate_with(&mut cursor, q);
             assert_eq!(fast, s.evaluate(q), "at {q}");
@@ -448,28 +385,11 @@ mod tests {
         assert_eq!(s.evaluate(2.5), (5.0, 2.0, 0.0));
         // Clamped on two nodes: the cubic Hermite interpolant of x³ on [0, 1].
         let s = CubicSpline::clamped(&[0.0, 1.0], &[0.0, 1.0], 0.0, 3.0).unwrap();
-        assert!(
-            (s.value(0.5) - 0.125).abs() < 1e-15 && (s.second_derivative(0.5) - 3.0).abs() < 1e-14
-        );
-        assert_eq!(
-            CubicSpline::natural(&[1.0], &[1.0]),
-            Err(SplineError::TooFewNodes(1))
-        );
-        assert_eq!(
-            CubicSpline::natural(&[0.0, 1.0, 1.0], &[0.0; 3]),
-            Err(SplineError::NotIncreasing(2))
-        );
-        assert_eq!(
-            CubicSpline::natural(&[0.0, 1.0], &[0.0, f64::NAN]),
-            Err(SplineError::NotFinite(1))
-        );
-        assert_eq!(
-            CubicSpline::natural(&[0.0, 1.0], &[0.0]),
-            Err(SplineError::LengthMismatch { nodes: 2, data: 1 })
-        );
-        assert_eq!(
-            CubicSpline::clamped(&[0.0, 1.0], &[0.0, 1.0], 0.0, f64::INFINITY),
-            Err(SplineError::NotFinite(2))
-        );
+        assert!((s.value(0.5) - 0.125).abs() < 1e-15 && (s.second_derivative(0.5) - 3.0).abs() < 1e-14);
+        assert_eq!(CubicSpline::natural(&[1.0], &[1.0]), Err(SplineError::TooFewNodes(1)));
+        assert_eq!(CubicSpline::natural(&[0.0, 1.0, 1.0], &[0.0; 3]), Err(SplineError::NotIncreasing(2)));
+        assert_eq!(CubicSpline::natural(&[0.0, 1.0], &[0.0, f64::NAN]), Err(SplineError::NotFinite(1)));
+        assert_eq!(CubicSpline::natural(&[0.0, 1.0], &[0.0]), Err(SplineError::LengthMismatch { nodes: 2, data: 1 }));
+        assert_eq!(CubicSpline::clamped(&[0.0, 1.0], &[0.0, 1.0], 0.0, f64::INFINITY), Err(SplineError::NotFinite(2)));
     }
 }

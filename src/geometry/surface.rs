@@ -121,31 +121,18 @@ impl SurfaceDerivatives {
     }
 
     pub fn tangent_plane(&self) -> TangentPlane {
-        TangentPlane {
-            point: self.r,
-            r_u: self.r_u,
-            r_v: self.r_v,
-            normal: self.normal(),
-        }
+        TangentPlane { point: self.r, r_u: self.r_u, r_v: self.r_v, normal: self.normal() }
     }
 
     /// E = r_u·r_u, F = r_u·r_v, G = r_v·r_v.
     pub fn first_fundamental_form(&self) -> FirstFundamentalForm {
-        FirstFundamentalForm {
-            e: self.r_u.dot(&self.r_u),
-            f: self.r_u.dot(&self.r_v),
-            g: self.r_v.dot(&self.r_v),
-        }
+        FirstFundamentalForm { e: self.r_u.dot(&self.r_u), f: self.r_u.dot(&self.r_v), g: self.r_v.dot(&self.r_v) }
     }
 
     /// L = r_uu·n, M = r_uv·n, N = r_vv·n.
     pub fn second_fundamental_form(&self) -> SecondFundamentalForm {
         let n = self.normal();
-        SecondFundamentalForm {
-            l: self.r_uu.dot(&n),
-            m: self.r_uv.dot(&n),
-            n: self.r_vv.dot(&n),
-        }
+        SecondFundamentalForm { l: self.r_uu.dot(&n), m: self.r_uv.dot(&n), n: self.r_vv.dot(&n) }
     }
 
     /// The Weingarten map dn in the basis (r_u, r_v): W = −I⁻¹ II, so that
@@ -195,15 +182,7 @@ impl SurfaceDerivatives {
             let d2 = cos * e1 + sin * e2;
             (d2.cross(&n), d2)
         };
-        Curvature {
-            normal: n,
-            k1: mean - radius,
-            k2: mean + radius,
-            d1,
-            d2,
-            gaussian: p * r - q * q,
-            mean,
-        }
+        Curvature { normal: n, k1: mean - radius, k2: mean + radius, d1, d2, gaussian: p * r - q * q, mean }
     }
 }
 
@@ -270,10 +249,7 @@ pub(crate) fn check_surface(surface: &dyn Surface, u: f64, v: f64, h: f64, tol: 
     let (up, um) = (surface.derivatives(u + h, v), surface.derivatives(u - h, v));
     let (vp, vm) = (surface.derivatives(u, v + h), surface.derivatives(u, v - h));
     let close = |a: Vector3<f64>, b: Vector3<f64>, what: &str| {
-        assert!(
-            (a - b).norm() <= tol * (a.norm() + b.norm()) + 1e-9,
-            "{what} at ({u}, {v}): {a:?} vs {b:?}"
-        );
+        assert!((a - b).norm() <= tol * (a.norm() + b.norm()) + 1e-9, "{what} at ({u}, {v}): {a:?} vs {b:?}");
     };
     let diff = |p: Vector3<f64>, m: Vector3<f64>| (p - m) / (2.0 * h);
     close(d.r_u, diff(up.r, um.r), "r_u");
@@ -288,16 +264,8 @@ pub(crate) fn check_surface(surface: &dyn Surface, u: f64, v: f64, h: f64, tol: 
     assert!(n.dot(&d.r_u).abs() < 1e-13 * d.r_u.norm());
     assert!(n.dot(&d.r_v).abs() < 1e-13 * d.r_v.norm());
     let w = d.shape_operator();
-    close(
-        diff(up.normal(), um.normal()),
-        w[(0, 0)] * d.r_u + w[(1, 0)] * d.r_v,
-        "n_u",
-    );
-    close(
-        diff(vp.normal(), vm.normal()),
-        w[(0, 1)] * d.r_u + w[(1, 1)] * d.r_v,
-        "n_v",
-    );
+    close(diff(up.normal(), um.normal()), w[(0, 0)] * d.r_u + w[(1, 0)] * d.r_v, "n_u");
+    close(diff(vp.normal(), vm.normal()), w[(0, 1)] * d.r_u + w[(1, 1)] * d.r_v, "n_v");
 
     let c = d.curvature();
     let scale = c.k1.abs() + c.k2.abs() + 1e-300;
@@ -310,10 +278,7 @@ pub(crate) fn check_surface(surface: &dyn Surface, u: f64, v: f64, h: f64, tol: 
         let comp = i.try_inverse().unwrap() * Vector2::new(dir.dot(&d.r_u), dir.dot(&d.r_v));
         let image = w * comp;
         let dn = image[0] * d.r_u + image[1] * d.r_v;
-        assert!(
-            (dn - k * dir).norm() <= 1e-12 * scale,
-            "Rodrigues at ({u}, {v})"
-        );
+        assert!((dn - k * dir).norm() <= 1e-12 * scale, "Rodrigues at ({u}, {v})");
         assert!((d.normal_curvature(comp[0], comp[1]) - k).abs() <= 1e-12 * scale);
     }
     assert!((c.d2 - n.cross(&c.d1)).norm() < 1e-14);
@@ -325,18 +290,10 @@ pub(crate) fn check_surface(surface: &dyn Surface, u: f64, v: f64, h: f64, tol: 
     let euler = c.k1 * theta.cos().powi(2) + c.k2 * theta.sin().powi(2);
     assert!((d.normal_curvature(comp[0], comp[1]) - euler).abs() <= 1e-12 * scale);
     // Invariants two ways.
-    let (kk, hh) = (
-        surface.gaussian_curvature(u, v),
-        surface.mean_curvature(u, v),
-    );
-    assert!(
-        (kk - c.k1 * c.k2).abs() <= 1e-12 * scale * scale,
-        "K {kk} vs {c:?}"
-    );
+    let (kk, hh) = (surface.gaussian_curvature(u, v), surface.mean_curvature(u, v));
+    assert!((kk - c.k1 * c.k2).abs() <= 1e-12 * scale * scale, "K {kk} vs {c:?}");
     assert!((kk - c.gaussian).abs() <= 1e-12 * scale * scale);
-    assert!(
-        (hh - c.mean).abs() <= 1e-12 * scale && (hh - 0.5 * (c.k1 + c.k2)).abs() <= 1e-12 * scale
-    );
+    assert!((hh - c.mean).abs() <= 1e-12 * scale && (hh - 0.5 * (c.k1 + c.k2)).abs() <= 1e-12 * scale);
     assert!((w.determinant() - kk).abs() <= 1e-12 * scale * scale);
     assert!((0.5 * w.trace() - hh).abs() <= 1e-12 * scale);
 }
@@ -373,11 +330,7 @@ mod tests {
             let (a, b, c, p, q) = (Self::A, Self::B, Self::C, Self::P, Self::Q);
             let [fx, fy, fxx, fxy, fyy] = Self::partials(x, y);
             SurfaceDerivatives {
-                r: Vector3::new(
-                    x,
-                    y,
-                    a * x * x + b * x * y + c * y * y + p * x * x * x + q * x * x * y,
-                ),
+                r: Vector3::new(x, y, a * x * x + b * x * y + c * y * y + p * x * x * x + q * x * x * y),
                 r_u: Vector3::new(1.0, 0.0, fx),
                 r_v: Vector3::new(0.0, 1.0, fy),
                 r_uu: Vector3::new(0.0, 0.0, fxx),
@@ -393,8 +346,7 @@ mod tests {
             let [fx, fy, fxx, fxy, fyy] = Monge::partials(x, y);
             let w = 1.0 + fx * fx + fy * fy;
             let k = (fxx * fyy - fxy * fxy) / (w * w);
-            let h = -((1.0 + fy * fy) * fxx - 2.0 * fx * fy * fxy + (1.0 + fx * fx) * fyy)
-                / (2.0 * w.powf(1.5));
+            let h = -((1.0 + fy * fy) * fxx - 2.0 * fx * fy * fxy + (1.0 + fx * fx) * fyy) / (2.0 * w.powf(1.5));
             let c = Monge.curvature(x, y);
             assert!((c.gaussian - k).abs() < 1e-14 * k.abs(), "K at ({x}, {y})");
             assert!((c.mean - h).abs() < 1e-14 * h.abs(), "H at ({x}, {y})");
@@ -442,10 +394,7 @@ mod tests {
         let (u, v) = (0.9, -0.3);
         assert!(s.first_fundamental_form(u, v).f.abs() > 0.1);
         let c = s.curvature(u, v);
-        assert!(
-            c.k1.abs() < 1e-15 && (c.k2 - 1.0 / 0.46).abs() < 1e-14,
-            "{c:?}"
-        );
+        assert!(c.k1.abs() < 1e-15 && (c.k2 - 1.0 / 0.46).abs() < 1e-14, "{c:?}");
         assert!((c.d1.cross(&Vector3::z())).norm() < 1e-14);
         assert!((c.d2 - Vector3::new(-u.sin(), u.cos(), 0.0)).norm() < 1e-14);
         assert!((c.normal - Vector3::new(u.cos(), u.sin(), 0.0)).norm() < 1e-15);
@@ -463,11 +412,6 @@ mod tests {
         let ii = Monge.second_fundamental_form(x, y);
         let expect = 0.5 * (ii.l + ii.m + 0.25 * ii.n) * delta * delta;
         assert!((plane.distance(&p) - expect).abs() < 1e-2 * expect.abs());
-        assert!(
-            plane
-                .distance(&(plane.point + 0.2 * plane.r_u - 0.7 * plane.r_v))
-                .abs()
-                < 1e-15
-        );
+        assert!(plane.distance(&(plane.point + 0.2 * plane.r_u - 0.7 * plane.r_v)).abs() < 1e-15);
     }
 }

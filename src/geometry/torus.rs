@@ -18,14 +18,8 @@ pub struct Torus {
 impl Torus {
     /// Centre-circle radius R and tube radius r, 0 < r < R \[m\].
     pub fn new(centre_radius: f64, tube_radius: f64) -> Self {
-        assert!(
-            tube_radius > 0.0 && centre_radius > tube_radius && centre_radius.is_finite(),
-            "torus radii R = {centre_radius}, r = {tube_radius}"
-        );
-        Torus {
-            centre_radius,
-            tube_radius,
-        }
+        assert!(tube_radius > 0.0 && centre_radius > tube_radius && centre_radius.is_finite(), "torus radii R = {centre_radius}, r = {tube_radius}");
+        Torus { centre_radius, tube_radius }
     }
 
     pub fn centre_radius(&self) -> f64 {
@@ -76,10 +70,7 @@ mod tests {
         assert!(c.k1.abs() < 1e-15 && (c.k2 - 1.0 / r).abs() < 1e-15);
         for &(u, v) in &[(0.0f64, 0.3f64), (1.0, 2.0), (-2.5, -1.0), (2.0, 4.0)] {
             let k: f64 = v.cos() / (r * (big + r * v.cos()));
-            assert!(
-                (torus.gaussian_curvature(u, v) - k).abs() < 1e-14,
-                "({u}, {v})"
-            );
+            assert!((torus.gaussian_curvature(u, v) - k).abs() < 1e-14, "({u}, {v})");
             let c = torus.curvature(u, v);
             assert!((c.gaussian - k).abs() < 1e-14);
             let mut expect = [1.0 / r, v.cos() / (big + r * v.cos())];

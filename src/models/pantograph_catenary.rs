@@ -2,15 +2,12 @@
 //! [`crate::catenary`] (design, line dynamics, pantograph, statistics).
 
 use crate::catenary::design::{CatenaryDesign, PantographDesign, Preset, Stage, MAX_SPANS, MAX_SPAN_LENGTH};
-use std::path::Path;
 use crate::catenary::dynamics::{Catenary, ContactLoad, Options};
 use crate::catenary::pantograph::{ContactWire, Formulation, Head, Pantograph};
 use crate::catenary::statistics::ContactStatistics;
 use crate::solver::GeneralizedAlpha;
-use railfmu_fmi::{
-    Context, DefaultExperiment, Model, ModelInfo, Quantity as Q, StateReader, StateWriter, StepOutcome, Values,
-    Variability, Variable,
-};
+use railfmu_fmi::{Context, DefaultExperiment, Model, ModelInfo, Quantity as Q, StateReader, StateWriter, StepOutcome, Values, Variability, Variable};
+use std::path::Path;
 
 /// Value references, in declaration order.
 #[repr(u32)]
@@ -259,16 +256,10 @@ impl Inputs {
 fn variables() -> Vec<Variable> {
     use V::*;
     // Design values: -1 selects the preset's value, so the minimum is -1.
-    let d = |v: V, name: &'static str, q: Q, desc: &'static str| {
-        Variable::real(v, name, FROM_PRESET).parameter().quantity(q).min(FROM_PRESET).describe(desc)
-    };
+    let d = |v: V, name: &'static str, q: Q, desc: &'static str| Variable::real(v, name, FROM_PRESET).parameter().quantity(q).min(FROM_PRESET).describe(desc);
     let di = |v: V, name: &'static str, desc: &'static str| Variable::integer(v, name, -1).parameter().min(-1.0).describe(desc);
-    let out = |v: V, name: &'static str, q: Q, desc: &'static str| {
-        Variable::real(v, name, 0.0).output().quantity(q).describe(desc).depends_on::<V>(&[])
-    };
-    let calc = |v: V, name: &'static str, q: Q, desc: &'static str| {
-        Variable::real(v, name, 0.0).calculated_parameter().quantity(q).describe(desc)
-    };
+    let out = |v: V, name: &'static str, q: Q, desc: &'static str| Variable::real(v, name, 0.0).output().quantity(q).describe(desc).depends_on::<V>(&[]);
+    let calc = |v: V, name: &'static str, q: Q, desc: &'static str| Variable::real(v, name, 0.0).calculated_parameter().quantity(q).describe(desc);
     let mut v = vec![
         Variable::real(Speed, "speed", 250.0 / 3.6).input().quantity(Q::Velocity).min(0.0).max(150.0).describe("Train speed: the contact point moves along the contact wire at this speed"),
         Variable::real(UpliftForce, "pantograph.uplift_force", 0.0).input().quantity(Q::Force).describe("Additional (control) uplift force on the lowest frame, on top of pantograph.static_uplift and the aerodynamic force"),
@@ -369,13 +360,21 @@ fn trailing_variables(k: usize) -> Vec<Variable> {
         ("stats.support_uplift_max", "Largest uplift of the contact wire at a support of the evaluated spans while this pantograph is the nearest to it"),
     ];
     let mut v = vec![
-        Variable::real(r.offset.unwrap(), name("offset"), 200.0 * k as f64).parameter().quantity(Q::Length).min(0.0).max(2000.0).describe("Distance of this pantograph behind the first along the train (used when pantograph.count reaches it; larger than the one before)"),
+        Variable::real(r.offset.unwrap(), name("offset"), 200.0 * k as f64)
+            .parameter()
+            .quantity(Q::Length)
+            .min(0.0)
+            .max(2000.0)
+            .describe("Distance of this pantograph behind the first along the train (used when pantograph.count reaches it; larger than the one before)"),
         input(r.uplift_force, "uplift_force", Q::Force, "Additional (control) uplift force on its lowest frame, as pantograph.uplift_force"),
         input(r.base_z, "base_z", Q::Length, "Vertical displacement of its roof mounting, upwards").min(-0.5).max(0.5),
         input(r.base_y, "base_y", Q::Length, "Its lateral displacement from the track centre line, positive to the left").min(-0.5).max(0.5),
         out(r.force, "contact.force", Q::Force, "Its contact force (unfiltered)"),
         out(r.force_filtered, "contact.force_filtered", Q::Force, "Its contact force low-pass filtered at 20 Hz (4th-order Butterworth)"),
-        Variable { variability: Variability::Discrete, ..Variable::boolean(r.loss, name("contact.loss"), false).output().describe("Its pan-head has lost contact with the wire").depends_on::<u32>(&[]) },
+        Variable {
+            variability: Variability::Discrete,
+            ..Variable::boolean(r.loss, name("contact.loss"), false).output().describe("Its pan-head has lost contact with the wire").depends_on::<u32>(&[])
+        },
         out(r.position, "contact.position", Q::Length, "Distance of its contact point along the catenary from the first support"),
         out(r.lateral, "contact.lateral", Q::Length, "Lateral position of its contact point on its pan-head, as contact.lateral"),
         out(r.head_z, "head_z", Q::Length, "Height of its pan-head above the rail"),
@@ -383,7 +382,13 @@ fn trailing_variables(k: usize) -> Vec<Variable> {
         out(r.base_force, "base_force", Q::Force, "Its force on the roof, positive downwards"),
     ];
     for (vr, (s, desc)) in r.stats.into_iter().zip(stats) {
-        let q = if s == "stats.loss_percent" { Q::Ratio } else if s == "stats.support_uplift_max" { Q::Length } else { Q::Force };
+        let q = if s == "stats.loss_percent" {
+            Q::Ratio
+        } else if s == "stats.support_uplift_max" {
+            Q::Length
+        } else {
+            Q::Force
+        };
         v.push(out(vr, s, q, desc));
     }
     v
@@ -591,10 +596,8 @@ impl ContactWire for AncfLine {
         self.cat.support_uplift()
     }
     fn step(&mut self, heads: &[Head], formulation: Formulation, stiffness: f64) -> Result<Vec<f64>, String> {
-        let loads: Vec<ContactLoad> = heads
-            .iter()
-            .map(|h| ContactLoad::Head { x: h.x, head_free: h.free, head_compliance: h.compliance, formulation, stiffness })
-            .collect();
+        let loads: Vec<ContactLoad> =
+            heads.iter().map(|h| ContactLoad::Head { x: h.x, head_free: h.free, head_compliance: h.compliance, formulation, stiffness }).collect();
         Ok(self.cat.step_loads(&loads).map_err(|e| e.to_string())?.iter().map(|o| o.force).collect())
     }
     fn set_step(&mut self, h: f64) -> Result<(), String> {
@@ -642,10 +645,7 @@ impl Run {
         let options = Options { step: h, rho_inf, nonlinear, ..Options::default() };
         let line: Box<dyn ContactWire> = Box::new(AncfLine::new(&catenary, options)?);
         if x0 >= line.length() {
-            return Err(format!(
-                "pantograph.start_position {x0} m is not on the catenary (it ends at {} m)",
-                line.length()
-            ));
+            return Err(format!("pantograph.start_position {x0} m is not on the catenary (it ends at {} m)", line.length()));
         }
         let count = values.integer(V::PantographCount);
         if !(1..=PANTOGRAPHS as i32).contains(&count) {
@@ -701,19 +701,7 @@ impl Run {
         }
         let positions = catenary.support_positions();
         let supports = (catenary.evaluated_spans.start..=catenary.evaluated_spans.end).map(|i| (i, positions[i])).collect();
-        let run = Run {
-            catenary,
-            line,
-            units,
-            formulation,
-            contact_stiffness,
-            head_ref,
-            head_half_width,
-            x: x0,
-            max_step: h,
-            inputs,
-            supports,
-        };
+        let run = Run { catenary, line, units, formulation, contact_stiffness, head_ref, head_half_width, x: x0, max_step: h, inputs, supports };
         Ok(run)
     }
 
@@ -806,7 +794,11 @@ impl Run {
 
 /// How the messages name pantograph `k` (0: the first).
 fn name(k: usize) -> String {
-    if k == 0 { "the first pantograph".into() } else { format!("pantograph[{}]", k + 1) }
+    if k == 0 {
+        "the first pantograph".into()
+    } else {
+        format!("pantograph[{}]", k + 1)
+    }
 }
 
 /// Whether the contact force `force` [N] means that the pan-head has left the wire:

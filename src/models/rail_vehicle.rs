@@ -9,21 +9,18 @@
 
 use crate::contact::hertz::Material;
 use crate::creep::Law;
+use crate::multibody::augmented::{Augmented, PER_BODY};
 use crate::multibody::body::{Coords, Role, PITCH, ROLL, S, Y, YAW, Z};
 use crate::multibody::criteria::{nadal, prudhomme, SlidingMean};
 use crate::multibody::file::{ContactEntry, VehicleFile};
 use crate::multibody::setup::{self, Options};
 use crate::multibody::statics;
-use crate::multibody::augmented::{Augmented, PER_BODY};
 use crate::multibody::{Evaluation, Inputs, Vehicle};
 use crate::solver::{Implicit, Method, Settings};
 use crate::track::irregularity::Source;
 use crate::track::{Layout, Preprocessor, Track, TrackLocal};
 use nalgebra::{DVector, Dyn, Vector3};
-use railfmu_fmi::{
-    Context, Declarations, DefaultExperiment, Model, ModelInfo, Quantity as Q, StateReader, StateWriter, StepOutcome, Value,
-    Values, Variable,
-};
+use railfmu_fmi::{Context, Declarations, DefaultExperiment, Model, ModelInfo, Quantity as Q, StateReader, StateWriter, StepOutcome, Value, Values, Variable};
 use std::collections::VecDeque;
 use std::path::Path;
 use std::sync::Arc;
@@ -146,27 +143,63 @@ fn declare() -> (Vec<Variable>, Refs) {
     let mut d = Declarations::default();
     let mut r = Refs::default();
     let real = |name: String, start: f64| move |vr: u32| Variable::real(vr, name, start);
-    r.speed = d.add(|vr| Variable::real(vr, "speed", 30.0).input().quantity(Q::Velocity).min(0.0).max(150.0).describe("Prescribed forward speed of the vehicle along the track"));
+    r.speed = d.add(|vr| {
+        Variable::real(vr, "speed", 30.0).input().quantity(Q::Velocity).min(0.0).max(150.0).describe("Prescribed forward speed of the vehicle along the track")
+    });
     for i in 0..WHEELSETS {
         r.wheelsets[i].torque = d.add(|vr| {
-            Variable::real(vr, format!("traction_torque[{}]", i + 1), 0.0).input().quantity(Q::Torque).min(-1e6).max(1e6).describe("Traction (positive) or braking torque on the axle of the wheelset")
+            Variable::real(vr, format!("traction_torque[{}]", i + 1), 0.0)
+                .input()
+                .quantity(Q::Torque)
+                .min(-1e6)
+                .max(1e6)
+                .describe("Traction (positive) or braking torque on the axle of the wheelset")
         });
     }
-    r.pantograph_force = d.add(|vr| Variable::real(vr, "pantograph.force", 0.0).input().quantity(Q::Force).min(-1e5).max(1e5).describe("Force of the pantograph on its base, pressing the roof down (the PantographCatenary FMU's pantograph.base_force)"));
+    r.pantograph_force = d.add(|vr| {
+        Variable::real(vr, "pantograph.force", 0.0)
+            .input()
+            .quantity(Q::Force)
+            .min(-1e5)
+            .max(1e5)
+            .describe("Force of the pantograph on its base, pressing the roof down (the PantographCatenary FMU's pantograph.base_force)")
+    });
     r.irregularity_lateral = d.add(|vr| Variable::real(vr, "track.irregularity.lateral", 0.0).input().quantity(Q::Length).min(-0.1).max(0.1).describe("Lateral alignment of the track at the leading wheelset, positive to the left; every other wheelset meets it when it reaches the same station (added to track.irregularities)"));
-    r.irregularity_vertical = d.add(|vr| Variable::real(vr, "track.irregularity.vertical", 0.0).input().quantity(Q::Length).min(-0.1).max(0.1).describe("Vertical alignment of the track at the leading wheelset, positive upwards, delayed to the others as the lateral one"));
+    r.irregularity_vertical = d.add(|vr| {
+        Variable::real(vr, "track.irregularity.vertical", 0.0)
+            .input()
+            .quantity(Q::Length)
+            .min(-0.1)
+            .max(0.1)
+            .describe("Vertical alignment of the track at the leading wheelset, positive upwards, delayed to the others as the lateral one")
+    });
     for (k, end) in ["front", "rear"].into_iter().enumerate() {
         r.coupler[k] = d.add(|vr| {
-            Variable::real(vr, format!("coupler.{end}.force"), 0.0).input().quantity(Q::Force).min(-2e6).max(2e6).describe("Longitudinal force of the coupler on the carbody, positive forwards (with longitudinal = free)")
+            Variable::real(vr, format!("coupler.{end}.force"), 0.0)
+                .input()
+                .quantity(Q::Force)
+                .min(-2e6)
+                .max(2e6)
+                .describe("Longitudinal force of the coupler on the carbody, positive forwards (with longitudinal = free)")
         });
     }
     for i in 0..WHEELSETS {
         for (k, side) in ["left", "right"].into_iter().enumerate() {
             r.wheelsets[i].side[k].rail_dy = d.add(|vr| {
-                Variable::real(vr, format!("wheelset[{}].{side}.rail.dy", i + 1), 0.0).input().quantity(Q::Length).min(-0.1).max(0.1).describe("Lateral displacement of the rail under the wheel from an external track model, positive to the left")
+                Variable::real(vr, format!("wheelset[{}].{side}.rail.dy", i + 1), 0.0)
+                    .input()
+                    .quantity(Q::Length)
+                    .min(-0.1)
+                    .max(0.1)
+                    .describe("Lateral displacement of the rail under the wheel from an external track model, positive to the left")
             });
             r.wheelsets[i].side[k].rail_dz = d.add(|vr| {
-                Variable::real(vr, format!("wheelset[{}].{side}.rail.dz", i + 1), 0.0).input().quantity(Q::Length).min(-0.1).max(0.1).describe("Vertical displacement of the rail under the wheel from an external track model, positive upwards")
+                Variable::real(vr, format!("wheelset[{}].{side}.rail.dz", i + 1), 0.0)
+                    .input()
+                    .quantity(Q::Length)
+                    .min(-0.1)
+                    .max(0.1)
+                    .describe("Vertical displacement of the rail under the wheel from an external track model, positive upwards")
             });
         }
     }
@@ -179,11 +212,17 @@ fn declare() -> (Vec<Variable>, Refs) {
     r.track_radius = d.add(par("track.radius", 0.0, Q::Length, "Curve radius, positive for a left-hand curve; 0 is tangent track"));
     r.superelevation = d.add(|vr| par("track.superelevation", 0.0, Q::Length, "Height of the right rail over the left rail")(vr).min(-0.3).max(0.3));
     r.irregularities = d.add(text("track.irregularities", "", "Track irregularities: a CSV file s,alignment,vertical,cross_level,gauge (absolute or in the resources), or a spectrum FRA1..FRA6, ERRI-low, ERRI-high with options :seed=N:lmin=L:lmax=L [m]; alignment, vertical and cross level act on the wheelsets"));
-    r.wheel_profile = d.add(text("wheel.profile", "", "Wheel profile: empty for the vehicle file's, 'conical' (cones of wheel.conicity on knife-edge rails), a built-in profile (S1002) or a profile file"));
+    r.wheel_profile = d.add(text(
+        "wheel.profile",
+        "",
+        "Wheel profile: empty for the vehicle file's, 'conical' (cones of wheel.conicity on knife-edge rails), a built-in profile (S1002) or a profile file",
+    ));
     r.rail_profile = d.add(text("rail.profile", "", "Rail profile: empty for the vehicle file's, a built-in profile (UIC60) or a profile file"));
-    r.inclination = d.add(|vr| par("rail.inclination", -1.0, Q::Ratio, "Rail inclination as a slope (0.025 = 1:40); -1 takes the vehicle file's")(vr).min(-1.0).max(0.1));
+    r.inclination =
+        d.add(|vr| par("rail.inclination", -1.0, Q::Ratio, "Rail inclination as a slope (0.025 = 1:40); -1 takes the vehicle file's")(vr).min(-1.0).max(0.1));
     r.gauge = d.add(|vr| par("track.gauge", -1.0, Q::Length, "Track gauge; -1 takes the vehicle file's")(vr).min(-1.0).max(2.0));
-    r.flange_back = d.add(|vr| par("wheelset.flange_back", -1.0, Q::Length, "Distance between the flange backs; -1 takes the vehicle file's")(vr).min(-1.0).max(2.0));
+    r.flange_back =
+        d.add(|vr| par("wheelset.flange_back", -1.0, Q::Length, "Distance between the flange backs; -1 takes the vehicle file's")(vr).min(-1.0).max(2.0));
     r.wheel_radius = d.add(|vr| par("wheel.radius", -1.0, Q::Length, "Nominal rolling radius; -1 takes the vehicle file's")(vr).min(-1.0).max(1.5));
     r.conicity = d.add(|vr| par("wheel.conicity", 0.05, Q::Ratio, "Conicity of conical wheels (wheel.profile = conical)")(vr).min(0.0).max(1.0));
     r.contact_formulation = d.add(text("contact.formulation", "CCF", "Wheel/rail contact of real profiles: CCF (constraint: the contact table over y, z and roll of each wheelset fixed by it), ECF (elastic: z and roll free, Hertz penetration of every contact point with Hunt-Crossley damping, separation allowed; the ECF table over y and roll, the online search beyond it) or ECF-online (elastic, always the online search)"));
@@ -191,15 +230,38 @@ fn declare() -> (Vec<Variable>, Refs) {
     r.mu = d.add(|vr| par("friction.mu", 0.36, Q::Ratio, "Coefficient of friction")(vr).min(0.0).max(2.0));
     r.young = d.add(|vr| par("material.E", 2.1e11, Q::Pressure, "Young's modulus of wheel and rail steel")(vr).min(1e9).max(1e13));
     r.poisson = d.add(|vr| par("material.nu", 0.28, Q::Ratio, "Poisson's ratio of wheel and rail steel")(vr).min(0.0).max(0.5));
-    r.init_y = d.add(|vr| par("init.y", 0.0, Q::Length, "Initial lateral displacement of every wheelset and bogie (a disturbed start)")(vr).min(-0.02).max(0.02));
+    r.init_y =
+        d.add(|vr| par("init.y", 0.0, Q::Length, "Initial lateral displacement of every wheelset and bogie (a disturbed start)")(vr).min(-0.02).max(0.02));
     r.init_yaw = d.add(|vr| par("init.yaw", 0.0, Q::Angle, "Initial yaw of every wheelset")(vr).min(-0.05).max(0.05));
     r.init_s = d.add(|vr| par("init.s", 20.0, Q::Length, "Initial station of the vehicle's reference point along the track")(vr).min(0.0).max(1e7));
-    r.limit_y = d.add(|vr| par("limit.y", 0.015, Q::Length, "Half range of the contact table in lateral displacement; beyond it the flange climbs and the step ends with fmi2Discard")(vr).min(0.002).max(0.05));
-    r.lift_time = d.add(|vr| par("limit.lift_time", 0.05, Q::Time, "A wheel whose normal force stays non-positive (lifting) for longer than this ends the step with fmi2Discard (derailment)")(vr).min(1e-4).max(10.0));
+    r.limit_y = d.add(|vr| {
+        par(
+            "limit.y",
+            0.015,
+            Q::Length,
+            "Half range of the contact table in lateral displacement; beyond it the flange climbs and the step ends with fmi2Discard",
+        )(vr)
+        .min(0.002)
+        .max(0.05)
+    });
+    r.lift_time = d.add(|vr| {
+        par(
+            "limit.lift_time",
+            0.05,
+            Q::Time,
+            "A wheel whose normal force stays non-positive (lifting) for longer than this ends the step with fmi2Discard (derailment)",
+        )(vr)
+        .min(1e-4)
+        .max(10.0)
+    });
     r.max_step = d.add(|vr| par("solver.max_step", 0.01, Q::Time, "Largest internal integration step")(vr).min(1e-6).max(1.0));
     r.method = d.add(text("solver.method", "BDF2", "Implicit integrator: BDF2 (variable-step, one implicit stage per step: one evaluation of the equations per step once Newton's rate is known) or TR-BDF2 (two stages per step, L-stable)"));
     let calc = |name: &'static str, q: Q, doc: &'static str| move |vr: u32| Variable::real(vr, name, 0.0).calculated_parameter().quantity(q).describe(doc);
-    r.flange_angle = d.add(calc("derailment.flange_angle", Q::Angle, "Flange angle of the wheel profile on its rail (largest contact angle of the contact table), for Nadal's limit"));
+    r.flange_angle = d.add(calc(
+        "derailment.flange_angle",
+        Q::Angle,
+        "Flange angle of the wheel profile on its rail (largest contact angle of the contact table), for Nadal's limit",
+    ));
     for (k, (name, q, doc)) in [
         ("contact.a", Q::Length, "Contact ellipse semi-axis along the rolling direction of the centred wheelset 1 under its static load"),
         ("contact.b", Q::Length, "Contact ellipse semi-axis across the rolling direction, as contact.a"),
@@ -213,19 +275,44 @@ fn declare() -> (Vec<Variable>, Refs) {
     {
         r.creep_coefficients[k] = d.add(calc(name, q, doc));
     }
-    r.wheelset_count = d.add(|vr| Variable::integer(vr, "vehicle.wheelsets", 0).calculated_parameter().describe("Number of wheelsets of the vehicle (outputs of further wheelsets stay zero)"));
+    r.wheelset_count = d.add(|vr| {
+        Variable::integer(vr, "vehicle.wheelsets", 0)
+            .calculated_parameter()
+            .describe("Number of wheelsets of the vehicle (outputs of further wheelsets stay zero)")
+    });
     for i in 0..WHEELSETS {
         let n = i + 1;
-        let deps = [r.speed, r.wheelsets[i].torque, r.irregularity_lateral, r.irregularity_vertical, r.wheelsets[i].side[0].rail_dy, r.wheelsets[i].side[0].rail_dz, r.wheelsets[i].side[1].rail_dy, r.wheelsets[i].side[1].rail_dz];
-        let state = |name: String, q: Q, doc: &'static str| move |vr: u32| Variable::real(vr, name, 0.0).output().quantity(q).describe(doc).depends_on::<u32>(&[]);
+        let deps = [
+            r.speed,
+            r.wheelsets[i].torque,
+            r.irregularity_lateral,
+            r.irregularity_vertical,
+            r.wheelsets[i].side[0].rail_dy,
+            r.wheelsets[i].side[0].rail_dz,
+            r.wheelsets[i].side[1].rail_dy,
+            r.wheelsets[i].side[1].rail_dz,
+        ];
+        let state =
+            |name: String, q: Q, doc: &'static str| move |vr: u32| Variable::real(vr, name, 0.0).output().quantity(q).describe(doc).depends_on::<u32>(&[]);
         let w = &mut r.wheelsets[i];
         w.y = d.add(state(format!("wheelset[{n}].y"), Q::Length, "Lateral displacement relative to the track centreline, positive to the left"));
         w.yaw = d.add(state(format!("wheelset[{n}].yaw"), Q::Angle, "Yaw angle relative to the track (the angle of attack)"));
-        w.roll = d.add(|vr| Variable::real(vr, format!("wheelset[{n}].roll"), 0.0).output().quantity(Q::Angle).describe("Roll angle relative to the track plane, positive left side up").depends_on(&deps));
+        w.roll = d.add(|vr| {
+            Variable::real(vr, format!("wheelset[{n}].roll"), 0.0)
+                .output()
+                .quantity(Q::Angle)
+                .describe("Roll angle relative to the track plane, positive left side up")
+                .depends_on(&deps)
+        });
         w.omega = d.add(state(format!("wheelset[{n}].omega"), Q::AngularVelocity, "Angular velocity of the wheels about the axle (for a traction model)"));
         let out = |name: String, q: Q, doc: &'static str| move |vr: u32| Variable::real(vr, name, 0.0).output().quantity(q).describe(doc).depends_on(&deps);
-        w.sum_y = d.add(out(format!("wheelset[{n}].sumY"), Q::Force, "Sum of the lateral rail forces on the wheelset (the track-shifting force, opposite sign)"));
-        w.prudhomme_limit = d.add(calc_owned(format!("wheelset[{n}].prudhomme_limit"), Q::Force, "Prud'homme's limit of the track-shifting force, 10 kN + P0/3 with P0 the static axle load"));
+        w.sum_y =
+            d.add(out(format!("wheelset[{n}].sumY"), Q::Force, "Sum of the lateral rail forces on the wheelset (the track-shifting force, opposite sign)"));
+        w.prudhomme_limit = d.add(calc_owned(
+            format!("wheelset[{n}].prudhomme_limit"),
+            Q::Force,
+            "Prud'homme's limit of the track-shifting force, 10 kN + P0/3 with P0 the static axle load",
+        ));
         w.prudhomme_margin = d.add(out(format!("wheelset[{n}].prudhomme_margin"), Q::Force, "Prud'homme's limit minus |sumY|"));
         for (k, side) in ["left", "right"].into_iter().enumerate() {
             let name = |s: &str| format!("wheelset[{n}].{side}.{s}");
@@ -235,49 +322,112 @@ fn declare() -> (Vec<Variable>, Refs) {
             wr.q = d.add(out(name("Q"), Q::Force, "Vertical force of the rail on the wheel, track frame, positive upwards (wheel load)"));
             wr.fx = d.add(out(name("Fx"), Q::Force, "Longitudinal creep force of the rail on the wheel, positive forwards"));
             wr.yq = d.add(out(name("YQ"), Q::Ratio, "Derailment quotient Y/Q, positive when the wheel pushes its rail outwards"));
-            wr.angle = d.add(out(name("contact_angle"), Q::Angle, "Contact angle, positive when the normal force on the wheel points towards the track centre"));
+            wr.angle =
+                d.add(out(name("contact_angle"), Q::Angle, "Contact angle, positive when the normal force on the wheel points towards the track centre"));
             wr.r = d.add(out(name("r"), Q::Length, "Rolling radius at the contact point"));
-            wr.flange_n = d.add(out(name("flange.N"), Q::Force, "Normal force of a second (flange) contact point (zero with the constraint contact, which keeps one point per wheel)"));
-            wr.points = d.add(|vr| Variable::integer(vr, name("points"), 1).output().describe("Number of contact points of the wheel within 0.1 mm of touching").depends_on(&deps));
+            wr.flange_n = d.add(out(
+                name("flange.N"),
+                Q::Force,
+                "Normal force of a second (flange) contact point (zero with the constraint contact, which keeps one point per wheel)",
+            ));
+            wr.points = d.add(|vr| {
+                Variable::integer(vr, name("points"), 1).output().describe("Number of contact points of the wheel within 0.1 mm of touching").depends_on(&deps)
+            });
             wr.cx = d.add(out(name("creepage.x"), Q::Ratio, "Longitudinal creepage"));
             wr.cy = d.add(out(name("creepage.y"), Q::Ratio, "Lateral creepage"));
             wr.cspin = d.add(out(name("creepage.spin"), Q::Spin, "Spin creepage"));
             wr.dqq = d.add(out(name("dQQ"), Q::Ratio, "Wheel unloading (Q0 - Q)/Q0, Q0 the static wheel load"));
             wr.nadal = d.add(out(name("nadal_limit"), Q::Ratio, "Nadal's limit (tan d - mu)/(1 + mu tan d) at the current contact angle d"));
-            wr.yq_2m = d.add(|vr| Variable::real(vr, name("YQ_2m"), 0.0).output().quantity(Q::Ratio).describe("Y/Q as its sliding mean over the last 2 m travelled (EN 14363)").depends_on::<u32>(&[]));
+            wr.yq_2m = d.add(|vr| {
+                Variable::real(vr, name("YQ_2m"), 0.0)
+                    .output()
+                    .quantity(Q::Ratio)
+                    .describe("Y/Q as its sliding mean over the last 2 m travelled (EN 14363)")
+                    .depends_on::<u32>(&[])
+            });
         }
     }
     let all_inputs: Vec<u32> = d.variables().iter().filter(|v| v.causality == railfmu_fmi::Causality::Input).map(|v| v.value_reference).collect();
     let contact_inputs: Vec<u32> = all_inputs.iter().copied().filter(|&v| v != r.pantograph_force).collect();
-    r.nadal_margin = d.add(|vr| Variable::real(vr, "derailment.nadal_margin", 0.0).output().quantity(Q::Ratio).describe("Smallest margin of any wheel to Nadal's limit at the flange angle, limit - Y/Q (negative: flange climb possible)").depends_on(&contact_inputs));
-    r.yq_2m = d.add(|vr| Variable::real(vr, "derailment.YQ_2m", 0.0).output().quantity(Q::Ratio).describe("Largest 2 m sliding mean of Y/Q of any wheel (EN 14363: at most 0.8 on curves of radius 250 m and more)").depends_on::<u32>(&[]));
-    r.prudhomme_margin = d.add(|vr| Variable::real(vr, "derailment.prudhomme_margin", 0.0).output().quantity(Q::Force).describe("Smallest margin of any wheelset to Prud'homme's limit").depends_on(&contact_inputs));
+    r.nadal_margin = d.add(|vr| {
+        Variable::real(vr, "derailment.nadal_margin", 0.0)
+            .output()
+            .quantity(Q::Ratio)
+            .describe("Smallest margin of any wheel to Nadal's limit at the flange angle, limit - Y/Q (negative: flange climb possible)")
+            .depends_on(&contact_inputs)
+    });
+    r.yq_2m = d.add(|vr| {
+        Variable::real(vr, "derailment.YQ_2m", 0.0)
+            .output()
+            .quantity(Q::Ratio)
+            .describe("Largest 2 m sliding mean of Y/Q of any wheel (EN 14363: at most 0.8 on curves of radius 250 m and more)")
+            .depends_on::<u32>(&[])
+    });
+    r.prudhomme_margin = d.add(|vr| {
+        Variable::real(vr, "derailment.prudhomme_margin", 0.0)
+            .output()
+            .quantity(Q::Force)
+            .describe("Smallest margin of any wheelset to Prud'homme's limit")
+            .depends_on(&contact_inputs)
+    });
     for j in 0..BOGIES {
-        r.bogie_acc_y[j] = d.add(|vr| Variable::real(vr, format!("bogie[{}].acc_y", j + 1), 0.0).output().quantity(Q::Acceleration).describe("Lateral acceleration of the bogie frame's centre of gravity in the track frame (the instability criterion)").depends_on(&all_inputs));
+        r.bogie_acc_y[j] = d.add(|vr| {
+            Variable::real(vr, format!("bogie[{}].acc_y", j + 1), 0.0)
+                .output()
+                .quantity(Q::Acceleration)
+                .describe("Lateral acceleration of the bogie frame's centre of gravity in the track frame (the instability criterion)")
+                .depends_on(&all_inputs)
+        });
     }
     for k in 0..JOINTS {
         r.joint_force[k] = d.add(|vr| {
             Variable::real(vr, format!("joint[{}].force", k + 1), 0.0)
                 .output()
                 .quantity(Q::Force)
-                .describe("Force in the vehicle file's joint (a traction rod), tension positive; formulation = augmented (zero where the vehicle has fewer joints)")
+                .describe(
+                    "Force in the vehicle file's joint (a traction rod), tension positive; formulation = augmented (zero where the vehicle has fewer joints)",
+                )
                 .depends_on(&all_inputs)
         });
     }
     for (k, place) in ["front", "centre", "rear"].into_iter().enumerate() {
-        r.carbody_acc_y[k] = d.add(|vr| Variable::real(vr, format!("carbody.acc_y.{place}"), 0.0).output().quantity(Q::Acceleration).describe("Lateral acceleration of the carbody floor (over the front bogie, at the centre, over the rear bogie) in the track frame").depends_on(&all_inputs));
-        r.carbody_acc_z[k] = d.add(|vr| Variable::real(vr, format!("carbody.acc_z.{place}"), 0.0).output().quantity(Q::Acceleration).describe("Vertical acceleration of the carbody floor in the track frame").depends_on(&all_inputs));
+        r.carbody_acc_y[k] = d.add(|vr| {
+            Variable::real(vr, format!("carbody.acc_y.{place}"), 0.0)
+                .output()
+                .quantity(Q::Acceleration)
+                .describe("Lateral acceleration of the carbody floor (over the front bogie, at the centre, over the rear bogie) in the track frame")
+                .depends_on(&all_inputs)
+        });
+        r.carbody_acc_z[k] = d.add(|vr| {
+            Variable::real(vr, format!("carbody.acc_z.{place}"), 0.0)
+                .output()
+                .quantity(Q::Acceleration)
+                .describe("Vertical acceleration of the carbody floor in the track frame")
+                .depends_on(&all_inputs)
+        });
     }
-    let state = |name: &'static str, q: Q, doc: &'static str| move |vr: u32| Variable::real(vr, name, 0.0).output().quantity(q).describe(doc).depends_on::<u32>(&[]);
+    let state =
+        |name: &'static str, q: Q, doc: &'static str| move |vr: u32| Variable::real(vr, name, 0.0).output().quantity(q).describe(doc).depends_on::<u32>(&[]);
     r.carbody_y = d.add(state("carbody.y", Q::Length, "Lateral displacement of the carbody's centre of gravity relative to the track"));
     r.carbody_z = d.add(state("carbody.z", Q::Length, "Vertical displacement of the carbody's centre of gravity from its static position"));
     r.carbody_roll = d.add(state("carbody.roll", Q::Angle, "Roll of the carbody relative to the track"));
     r.carbody_pitch = d.add(state("carbody.pitch", Q::Angle, "Pitch of the carbody relative to the track"));
     r.carbody_yaw = d.add(state("carbody.yaw", Q::Angle, "Yaw of the carbody relative to the track"));
-    r.base_z = d.add(state("pantograph.base_z", Q::Length, "Vertical displacement of the pantograph base on the roof from its static position, track frame (for the PantographCatenary FMU)"));
-    r.base_vz = d.add(|vr| Variable::real(vr, "pantograph.base_vz", 0.0).output().quantity(Q::Velocity).describe("Vertical velocity of the pantograph base, track frame").depends_on(&[r.speed]));
+    r.base_z = d.add(state(
+        "pantograph.base_z",
+        Q::Length,
+        "Vertical displacement of the pantograph base on the roof from its static position, track frame (for the PantographCatenary FMU)",
+    ));
+    r.base_vz = d.add(|vr| {
+        Variable::real(vr, "pantograph.base_vz", 0.0)
+            .output()
+            .quantity(Q::Velocity)
+            .describe("Vertical velocity of the pantograph base, track frame")
+            .depends_on(&[r.speed])
+    });
     r.vehicle_s = d.add(state("vehicle.s", Q::Length, "Station of the vehicle's reference point along the track"));
-    r.vehicle_speed = d.add(|vr| Variable::real(vr, "vehicle.speed", 0.0).output().quantity(Q::Velocity).describe("Forward speed of the vehicle").depends_on(&[r.speed]));
+    r.vehicle_speed =
+        d.add(|vr| Variable::real(vr, "vehicle.speed", 0.0).output().quantity(Q::Velocity).describe("Forward speed of the vehicle").depends_on(&[r.speed]));
     for (k, c) in ["x", "y", "z"].into_iter().enumerate() {
         r.position[k] = d.add(|vr| {
             real(format!("vehicle.position.{c}"), 0.0)(vr)
@@ -545,7 +695,9 @@ impl RailVehicle {
         let normal = e.contacts[0].left.normal;
         let ellipse = first.centred_ellipse(normal).ok_or("no contact of the centred wheelset")?;
         let kalker = crate::creep::KalkerLinear::new(ellipse.0, ellipse.1, first.creep.shear_modulus, first.creep.poisson, 1.0);
-        let leading = (0..vehicle.wheelsets.len()).max_by(|&a, &b| vehicle.bodies[vehicle.wheelsets[a].body].x.total_cmp(&vehicle.bodies[vehicle.wheelsets[b].body].x)).unwrap_or(0);
+        let leading = (0..vehicle.wheelsets.len())
+            .max_by(|&a, &b| vehicle.bodies[vehicle.wheelsets[a].body].x.total_cmp(&vehicle.bodies[vehicle.wheelsets[b].body].x))
+            .unwrap_or(0);
         if vehicle.joints.len() > JOINTS {
             return Err(format!("vehicle.file {}: {} joints, the RailVehicle FMU reports at most {JOINTS}", path.display(), vehicle.joints.len()));
         }
@@ -561,7 +713,21 @@ impl RailVehicle {
             "augmented" => Some(Augmented::default()),
             other => return Err(format!("formulation: '{other}' is neither 'embedding' nor 'augmented'")),
         };
-        Ok(Derived { vehicle, free, augmented, static_loads, flange_angle, ellipse, kalker, limit_y: values.real(r.limit_y), lift_time: values.real(r.lift_time), max_step: values.real(r.max_step), method: Method::parse(values.string(r.method))?, leading, from: Self::parameter_values(values) })
+        Ok(Derived {
+            vehicle,
+            free,
+            augmented,
+            static_loads,
+            flange_angle,
+            ellipse,
+            kalker,
+            limit_y: values.real(r.limit_y),
+            lift_time: values.real(r.lift_time),
+            max_step: values.real(r.max_step),
+            method: Method::parse(values.string(r.method))?,
+            leading,
+            from: Self::parameter_values(values),
+        })
     }
 
     /// The inputs of the equations: the torques, the pantograph force, and the rails'
@@ -614,7 +780,18 @@ impl Model for RailVehicle {
     }
 
     fn new() -> Self {
-        RailVehicle { refs: declare().1, derived: None, x: DVector::zeros(0), solver: None, last_inputs: Inputs::default(), jacobian_speed: 0.0, delay: DelayLine::default(), yq_means: vec![], lift_start: vec![], last: None }
+        RailVehicle {
+            refs: declare().1,
+            derived: None,
+            x: DVector::zeros(0),
+            solver: None,
+            last_inputs: Inputs::default(),
+            jacobian_speed: 0.0,
+            delay: DelayLine::default(),
+            yq_means: vec![],
+            lift_start: vec![],
+            last: None,
+        }
     }
 
     fn initialize(&mut self, ctx: &Context, values: &mut Values) -> Result<(), String> {
@@ -720,7 +897,11 @@ impl Model for RailVehicle {
             v.check(&e)?;
             for (w, c) in v.wheelsets.iter().zip(&e.contacts) {
                 if c.y_rail.abs() > limit_y {
-                    return Err(format!("derailment of {}: lateral displacement {:.2} mm relative to the rails exceeds limit.y", v.bodies[w.body].name, c.y_rail * 1e3));
+                    return Err(format!(
+                        "derailment of {}: lateral displacement {:.2} mm relative to the rails exceeds limit.y",
+                        v.bodies[w.body].name,
+                        c.y_rail * 1e3
+                    ));
                 }
             }
             if let Track::Layout(track) = &v.track {
@@ -868,7 +1049,11 @@ impl Model for RailVehicle {
         for _ in 0..count / 3 {
             samples.push_back([r.f64()?, r.f64()?, r.f64()?]);
         }
-        let all = [speed, pantograph_force, couplers, jacobian_speed].into_iter().chain(torques.iter().copied()).chain(rails.iter().copied()).chain(samples.iter().flatten().copied());
+        let all = [speed, pantograph_force, couplers, jacobian_speed]
+            .into_iter()
+            .chain(torques.iter().copied())
+            .chain(rails.iter().copied())
+            .chain(samples.iter().flatten().copied());
         if !all.into_iter().all(f64::is_finite) {
             return Err("the FMU state holds inputs that are not finite".into());
         }

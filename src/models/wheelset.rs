@@ -6,8 +6,7 @@ use crate::contact::knife_edge::ConicalKnifeEdge;
 use crate::contact::Setup;
 use crate::creep::{KalkerLinear, Law};
 use crate::dynamics::wheelset::{
-    self as ws, ContactModel, CreepModel, Inputs, Params, ProfileContact, State, Track, TrackLocal, WheelForces,
-    WheelsetForces, N_STATES,
+    self as ws, ContactModel, CreepModel, Inputs, Params, ProfileContact, State, Track, TrackLocal, WheelForces, WheelsetForces, N_STATES,
 };
 use crate::profile::{self, Kind, Profile};
 use crate::track::irregularity::Source;
@@ -16,14 +15,11 @@ use crate::track::{Layout, Preprocessor, TrackCursor};
 /// Length covered by synthetic irregularities on a uniform track; the record repeats
 /// beyond it (its period is at least this long).
 const UNIFORM_TRACK_LENGTH: f64 = 10_000.0;
+use crate::solver::{Implicit, Method, Settings, StepFailure};
+use railfmu_fmi::{Context, DefaultExperiment, Model, ModelInfo, Quantity as Q, StateReader, StateWriter, StepOutcome, Values, Variable};
+use std::cell::Cell;
 use std::path::Path;
 use std::sync::Arc;
-use std::cell::Cell;
-use crate::solver::{Implicit, Method, Settings, StepFailure};
-use railfmu_fmi::{
-    Context, DefaultExperiment, Model, ModelInfo, Quantity as Q, StateReader, StateWriter, StepOutcome, Values,
-    Variable,
-};
 
 use crate::track::curving::{self, GRAVITY};
 /// The most internal steps of solver.max_step one fmi2DoStep takes (about 2 s of
@@ -138,12 +134,10 @@ impl From<V> for u32 {
 
 /// Per-wheel output value references: N, Y, Q, Fx, YQ, r, creepage x, y, spin.
 const LEFT: [V; 9] = [V::LeftN, V::LeftY, V::LeftQ, V::LeftFx, V::LeftYQ, V::LeftR, V::LeftCx, V::LeftCy, V::LeftCspin];
-const RIGHT: [V; 9] =
-    [V::RightN, V::RightY, V::RightQ, V::RightFx, V::RightYQ, V::RightR, V::RightCx, V::RightCy, V::RightCspin];
+const RIGHT: [V; 9] = [V::RightN, V::RightY, V::RightQ, V::RightFx, V::RightYQ, V::RightR, V::RightCx, V::RightCy, V::RightCspin];
 /// Per-wheel contact outputs: contact angle, penetration, a, b, points, flange N.
 const LEFT_CONTACT: [V; 6] = [V::LeftAngle, V::LeftPenetration, V::LeftA, V::LeftB, V::LeftPoints, V::LeftFlangeN];
-const RIGHT_CONTACT: [V; 6] =
-    [V::RightAngle, V::RightPenetration, V::RightA, V::RightB, V::RightPoints, V::RightFlangeN];
+const RIGHT_CONTACT: [V; 6] = [V::RightAngle, V::RightPenetration, V::RightA, V::RightB, V::RightPoints, V::RightFlangeN];
 
 /// The inputs that the contact forces depend on at a given state: the speed (the
 /// creepages) and the alignment (the position relative to the rails). The traction
@@ -161,7 +155,12 @@ fn contact_variables(side: &'static str, vr: &[V; 6]) -> Vec<Variable> {
     let deps = FORCE_INPUTS;
     let out = |v: V, n: &'static str, q: Q, d: &'static str| Variable::real(v, name(n), 0.0).output().quantity(q).describe(d).depends_on(&deps);
     vec![
-        out(vr[0], "contact_angle", Q::Angle, "Contact angle of the main contact point in the track's cross-section, positive when the normal force on the wheel points towards the track centre"),
+        out(
+            vr[0],
+            "contact_angle",
+            Q::Angle,
+            "Contact angle of the main contact point in the track's cross-section, positive when the normal force on the wheel points towards the track centre",
+        ),
         out(vr[1], "penetration", Q::Length, "Normal penetration of the main contact point (ECF), or the Hertz approach under its load (CCF)"),
         out(vr[2], "a", Q::Length, "Contact ellipse semi-axis along the rolling direction (main point)"),
         out(vr[3], "b", Q::Length, "Contact ellipse semi-axis across the rolling direction (main point)"),
@@ -236,8 +235,20 @@ fn variables() -> Vec<Variable> {
     ];
     vars.extend(wheel_variables("left", &LEFT));
     vars.extend(wheel_variables("right", &RIGHT));
-    vars.push(Variable::real(SumY, "wheelset[1].sumY", 0.0).output().quantity(Q::Force).describe("Sum of the lateral rail forces on the wheelset (opposite of the track-shifting force)").depends_on(&FORCE_INPUTS));
-    vars.push(Variable::real(TractionForce, "wheelset[1].traction_force", 0.0).output().quantity(Q::Force).describe("Sum of the longitudinal creep forces: the tractive effort passed to the frame").depends_on(&FORCE_INPUTS));
+    vars.push(
+        Variable::real(SumY, "wheelset[1].sumY", 0.0)
+            .output()
+            .quantity(Q::Force)
+            .describe("Sum of the lateral rail forces on the wheelset (opposite of the track-shifting force)")
+            .depends_on(&FORCE_INPUTS),
+    );
+    vars.push(
+        Variable::real(TractionForce, "wheelset[1].traction_force", 0.0)
+            .output()
+            .quantity(Q::Force)
+            .describe("Sum of the longitudinal creep forces: the tractive effort passed to the frame")
+            .depends_on(&FORCE_INPUTS),
+    );
     vars.push(state_out(Distance, "distance", Q::Length, "Distance travelled along the track").initially_depends_on::<V>(&[]));
     vars.push(
         Variable::real(CantDeficiency, "track.cant_deficiency", 0.0)
@@ -257,7 +268,12 @@ fn variables() -> Vec<Variable> {
     vars.push(track_out(TrackCurvature, "track.curvature", Q::Curvature, "Track curvature at the wheelset, positive for a left-hand curve"));
     // `track.superelevation` is the parameter of the uniform track, so the output at the
     // wheelset's station carries another name.
-    vars.push(track_out(TrackSuperelevation, "track.local_superelevation", Q::Length, "Superelevation at the wheelset (right rail over left), from track.file or the uniform curve"));
+    vars.push(track_out(
+        TrackSuperelevation,
+        "track.local_superelevation",
+        Q::Length,
+        "Superelevation at the wheelset (right rail over left), from track.file or the uniform curve",
+    ));
     vars.push(track_out(TrackGrade, "track.grade", Q::Ratio, "Grade at the wheelset (rise over run)"));
     for (v, name) in [(PosX, "wheelset[1].position.x"), (PosY, "wheelset[1].position.y"), (PosZ, "wheelset[1].position.z")] {
         vars.push(
@@ -275,15 +291,37 @@ fn variables() -> Vec<Variable> {
     );
     let text = |v: V, name: &'static str, start: &str, d: &'static str| Variable::string(v, name, start).parameter().describe(d);
     vars.push(text(WheelProfile, "wheel.profile", "conical", "Wheel profile: 'conical' (cones of wheel.conicity on knife-edge rails, closed form), a built-in profile (S1002, conical:<gamma>) or a profile file (SIMPACK .prw, MiniProf .whl, two-column y,z in mm), absolute or in the FMU's resources"));
-    vars.push(text(RailProfile, "rail.profile", "UIC60", "Rail profile for real wheel profiles: a built-in profile (UIC60 alias 60E1) or a profile file (SIMPACK .prr, MiniProf .ban, two-column y,z in mm)"));
-    vars.push(p(RailInclination, "rail.inclination", 0.025, Q::Ratio, "Rail inclination towards the track centre, as a slope (0.025 = 1:40, 0.05 = 1:20)").min(-0.1).max(0.1));
+    vars.push(text(
+        RailProfile,
+        "rail.profile",
+        "UIC60",
+        "Rail profile for real wheel profiles: a built-in profile (UIC60 alias 60E1) or a profile file (SIMPACK .prr, MiniProf .ban, two-column y,z in mm)",
+    ));
+    vars.push(
+        p(RailInclination, "rail.inclination", 0.025, Q::Ratio, "Rail inclination towards the track centre, as a slope (0.025 = 1:40, 0.05 = 1:20)")
+            .min(-0.1)
+            .max(0.1),
+    );
     vars.push(p(TrackGauge, "track.gauge", 1.435, Q::Length, "Track gauge, measured 14 mm below the top of the rails").min(0.5).max(2.0));
-    vars.push(p(FlangeBack, "wheelset.flange_back", 1.360, Q::Length, "Distance between the flange backs of the wheelset (the tread datum lies 70 mm outside each)").min(0.5).max(2.0));
+    vars.push(
+        p(FlangeBack, "wheelset.flange_back", 1.360, Q::Length, "Distance between the flange backs of the wheelset (the tread datum lies 70 mm outside each)")
+            .min(0.5)
+            .max(2.0),
+    );
     vars.push(text(ContactFormulation, "contact.formulation", "CCF", "Contact formulation for real profiles: CCF (constraint: contact table over y, no separation), ECF (elastic: Hertz penetration of every contact point, separation allowed; contact table over y and roll, online search beyond it) or ECF-online (elastic, always the online search)"));
-    vars.push(text(CreepLaw, "creep.law", "she", "Creep force law: linear (Kalker), she (Shen-Hedrick-Elkins), polach, fastsim; creep.saturation = false forces linear"));
+    vars.push(text(
+        CreepLaw,
+        "creep.law",
+        "she",
+        "Creep force law: linear (Kalker), she (Shen-Hedrick-Elkins), polach, fastsim; creep.saturation = false forces linear",
+    ));
     vars.extend(contact_variables("left", &LEFT_CONTACT));
     vars.extend(contact_variables("right", &RIGHT_CONTACT));
-    vars.push(p(LiftTime, "limit.lift_time", 0.05, Q::Time, "ECF: a wheel without contact for longer than this ends the step with fmi2Discard (derailment)").min(1e-4).max(10.0));
+    vars.push(
+        p(LiftTime, "limit.lift_time", 0.05, Q::Time, "ECF: a wheel without contact for longer than this ends the step with fmi2Discard (derailment)")
+            .min(1e-4)
+            .max(10.0),
+    );
     vars.push(text(SolverMethod, "solver.method", "TR-BDF2", "Implicit integrator: TR-BDF2 (two stages per step, L-stable; the faster here, where an evaluation costs little against a step's bookkeeping) or BDF2 (variable-step, one implicit stage per step)"));
     // Outputs that at t = 0 are set from exactly these parameters.
     for v in vars.iter_mut() {
@@ -400,11 +438,7 @@ impl Wheelset {
         let material = Material { young: r(V::YoungModulus), poisson: r(V::Poisson) };
         let mass = r(V::Mass);
         let static_wheel_load = 0.5 * (r(V::Load) + mass * GRAVITY);
-        let law = if values.boolean(V::CreepSaturation) {
-            Law::parse(values.string(V::CreepLaw)).map_err(|e| format!("creep.law: {e}"))?
-        } else {
-            Law::Linear
-        };
+        let law = if values.boolean(V::CreepSaturation) { Law::parse(values.string(V::CreepLaw)).map_err(|e| format!("creep.law: {e}"))? } else { Law::Linear };
         let conical = values.string(V::WheelProfile).trim().eq_ignore_ascii_case("conical");
         let (contact, fixed_ellipse, a, b) = if conical {
             // Hertz at the static load: wheel curvature 1/r0 along the rolling direction
@@ -452,11 +486,7 @@ impl Wheelset {
 
     /// The values of every parameter (what [`Wheelset::params_from`] depends on).
     fn parameter_values(values: &Values) -> Vec<railfmu_fmi::Value> {
-        variables()
-            .iter()
-            .filter(|v| v.causality == railfmu_fmi::Causality::Parameter)
-            .filter_map(|v| values.get(v.value_reference).cloned())
-            .collect()
+        variables().iter().filter(|v| v.causality == railfmu_fmi::Causality::Parameter).filter_map(|v| values.get(v.value_reference).cloned()).collect()
     }
 
     fn inputs(values: &Values) -> Inputs {
@@ -529,8 +559,24 @@ const WHEEL_FORCE_VALUES: usize = 18;
 fn wheel_forces_to_array(w: &WheelForces) -> [f64; WHEEL_FORCE_VALUES] {
     let g = &w.geometry;
     [
-        g.radius, g.sin_angle, g.cos_angle, w.penetration, w.a, w.b, w.points as f64, w.flange_normal, w.wheel_y,
-        w.creepage.x, w.creepage.y, w.creepage.spin, w.creep.fx, w.creep.fy, w.creep.mz, w.normal, w.lateral, w.vertical,
+        g.radius,
+        g.sin_angle,
+        g.cos_angle,
+        w.penetration,
+        w.a,
+        w.b,
+        w.points as f64,
+        w.flange_normal,
+        w.wheel_y,
+        w.creepage.x,
+        w.creepage.y,
+        w.creepage.spin,
+        w.creep.fx,
+        w.creep.fy,
+        w.creep.mz,
+        w.normal,
+        w.lateral,
+        w.vertical,
     ]
 }
 
@@ -641,17 +687,7 @@ fn write_wheel(values: &mut Values, vr: &[V; 9], vc: &[V; 6], w: &WheelForces, s
     values.put(vc[4].into(), railfmu_fmi::Value::Integer(w.points as i32));
     values.set_real(vc[5], w.flange_normal);
     let yq = if w.vertical != 0.0 { -side * w.lateral / w.vertical } else { 0.0 };
-    let entries = [
-        w.normal,
-        w.lateral,
-        w.vertical,
-        w.creep.fx,
-        yq,
-        w.geometry.radius,
-        w.creepage.x,
-        w.creepage.y,
-        w.creepage.spin,
-    ];
+    let entries = [w.normal, w.lateral, w.vertical, w.creep.fx, yq, w.geometry.radius, w.creepage.x, w.creepage.y, w.creepage.spin];
     for (v, x) in vr.iter().zip(entries) {
         values.set_real(*v, x);
     }
@@ -743,8 +779,7 @@ impl Model for Wheelset {
         }
         let params = self.params.as_ref().expect("initialized before stepping");
         let inputs = Self::inputs(values);
-        let settings =
-            Settings { rtol: ctx.tolerance.unwrap_or(DEFAULT_TOLERANCE), max_step: self.max_step, min_step: 1e-10 };
+        let settings = Settings { rtol: ctx.tolerance.unwrap_or(DEFAULT_TOLERANCE), max_step: self.max_step, min_step: 1e-10 };
         let system = ws::Wheelset::new(params, inputs);
         let mut x = self.x;
         let mut time = t;
@@ -773,7 +808,10 @@ impl Model for Wheelset {
                 } else {
                     let start = *starts[k].get_or_insert(x[ws::S]);
                     if x[ws::S] - start > lift_distance {
-                        return Err(format!("derailment: the {side} wheel has had no contact for more than limit.lift_time = {} s", lift_distance / inputs.speed.max(ws::MIN_ROLLING_SPEED)));
+                        return Err(format!(
+                            "derailment: the {side} wheel has had no contact for more than limit.lift_time = {} s",
+                            lift_distance / inputs.speed.max(ws::MIN_ROLLING_SPEED)
+                        ));
                     }
                 }
             }

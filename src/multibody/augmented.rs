@@ -374,11 +374,19 @@ mod tests {
         let bogie = v.bodies.iter().position(|b| b.name == "bogie1").unwrap();
         let carbody = v.bodies.iter().position(|b| b.name == "carbody").unwrap();
         let (bx, bh, cx, ch) = (v.bodies[bogie].x, v.bodies[bogie].height, v.bodies[carbody].x, v.bodies[carbody].height);
-        let joint = crate::multibody::joint::Joint { name: "rod".into(), a: carbody, b: bogie, arm_a: Vector3::new(bx + 1.2 - cx, 0.0, bh - ch), arm_b: Vector3::zeros(), length: 1.2 };
+        let joint = crate::multibody::joint::Joint {
+            name: "rod".into(),
+            a: carbody,
+            b: bogie,
+            arm_a: Vector3::new(bx + 1.2 - cx, 0.0, bh - ch),
+            arm_b: Vector3::zeros(),
+            length: 1.2,
+        };
         let speed = 30.0;
         let inputs = Inputs::rolling(speed, v.wheelsets.len());
         for grade in [0.0, 0.02] {
-            let rows = vec![LayoutRow { s: 0.0, curvature: 0.0, superelevation: 0.0, grade }, LayoutRow { s: 3000.0, curvature: 0.0, superelevation: 0.0, grade }];
+            let rows =
+                vec![LayoutRow { s: 0.0, curvature: 0.0, superelevation: 0.0, grade }, LayoutRow { s: 3000.0, curvature: 0.0, superelevation: 0.0, grade }];
             v.track = Track::Layout(Arc::new(Preprocessor::new(Layout::new(rows).unwrap(), 1.5, 3000.0, 0.5).unwrap()));
             v.joints.clear();
             let e = v.evaluate(&v.nominal_state(50.0, speed), &inputs).unwrap();
@@ -411,7 +419,10 @@ mod tests {
         // The elastic contact (the online search: no table to build).
         compare_formulations(ramp, 150.0, "ECF-online");
         // A constant grade from the track's origin, the vehicle near it.
-        let grade = vec![LayoutRow { s: 0.0, curvature: 0.0, superelevation: 0.0, grade: 0.02 }, LayoutRow { s: 3000.0, curvature: 0.0, superelevation: 0.0, grade: 0.02 }];
+        let grade = vec![
+            LayoutRow { s: 0.0, curvature: 0.0, superelevation: 0.0, grade: 0.02 },
+            LayoutRow { s: 3000.0, curvature: 0.0, superelevation: 0.0, grade: 0.02 },
+        ];
         compare_formulations(grade, 20.0, "CCF");
     }
 

@@ -93,7 +93,11 @@ pub fn modes(vehicle: &Vehicle, speed: f64) -> Result<(DVector<f64>, Vec<Mode>),
             (Role::Carbody, Y | ROLL) => match (find(Y), find(ROLL)) {
                 (Some(y), Some(r)) if r.norm() > 0.0 => {
                     let zeta = (y / r).re;
-                    if zeta < 0.0 { "carbody lower sway".to_string() } else { "carbody upper sway".to_string() }
+                    if zeta < 0.0 {
+                        "carbody lower sway".to_string()
+                    } else {
+                        "carbody upper sway".to_string()
+                    }
                 }
                 _ => "carbody lateral".to_string(),
             },

@@ -12,7 +12,10 @@ pub fn report(vehicle: &Vehicle, speed: f64) -> Result<String, String> {
     let (_, e) = at_rest(vehicle, 0.0)?;
     let mut out = String::new();
     let w = |out: &mut String, s: String| out.push_str(&s);
-    w(&mut out, format!("# {}: static equilibrium on tangent track\n# wheel loads\nwheelset,side,Q_N,N_N,Y_N,contact_angle_deg,rolling_radius_m\n", vehicle.name));
+    w(
+        &mut out,
+        format!("# {}: static equilibrium on tangent track\n# wheel loads\nwheelset,side,Q_N,N_N,Y_N,contact_angle_deg,rolling_radius_m\n", vehicle.name),
+    );
     for (k, c) in e.contacts.iter().enumerate() {
         let name = &vehicle.bodies[vehicle.wheelsets[k].body].name;
         for (side, f) in [("left", &c.left), ("right", &c.right)] {

@@ -93,7 +93,8 @@ pub fn build(file: &VehicleFile, base: &Path, options: &Options) -> Result<Vehic
     } else {
         let wheel = profile(&c.wheel, Kind::Wheel, base, "contact.wheel")?;
         let rail = profile(&c.rail, Kind::Rail, base, "contact.rail")?;
-        let setup = Setup { gauge: c.gauge, flange_back: c.flange_back, inclination: c.inclination, radius_left: c.radius, radius_right: c.radius, ..Setup::default() };
+        let setup =
+            Setup { gauge: c.gauge, flange_back: c.flange_back, inclination: c.inclination, radius_left: c.radius, radius_right: c.radius, ..Setup::default() };
         let pc = ProfileContact::build(wheel, &rail, setup, options.limit_y, material)?;
         (ContactModel::for_profiles(&options.formulation, pc)?, None)
     };
@@ -110,15 +111,8 @@ pub fn build(file: &VehicleFile, base: &Path, options: &Options) -> Result<Vehic
     let resistance = topology.resistance;
     let motors = topology.motors;
     let joints = topology.joints;
-    let mut vehicle = Vehicle::new(
-        file.name.clone(),
-        topology.bodies,
-        topology.elements,
-        wheelsets,
-        topology.pantograph,
-        options.track.clone(),
-        options.gravity,
-    )?;
+    let mut vehicle =
+        Vehicle::new(file.name.clone(), topology.bodies, topology.elements, wheelsets, topology.pantograph, options.track.clone(), options.gravity)?;
     vehicle.floor_height = file.floor_height.unwrap_or(1.2);
     vehicle.resistance = resistance;
     vehicle.motors = motors;

@@ -342,7 +342,8 @@ impl Vehicle {
             let forces = m.generalized(&wrenches[b]) + body.inertia_forces(m);
             qdd[b] = match (self.contact_of[b], &constraints[b]) {
                 (Some(k), Some(c)) => {
-                    let (a, out) = self.wheelsets[k].solve(m, c, &q[b], &mass, &forces, free_s).ok_or_else(|| format!("{}: singular contact equations", body.name))?;
+                    let (a, out) =
+                        self.wheelsets[k].solve(m, c, &q[b], &mass, &forces, free_s).ok_or_else(|| format!("{}: singular contact equations", body.name))?;
                     contacts[k] = out;
                     a
                 }
@@ -470,11 +471,7 @@ impl Vehicle {
         }
         for (el, st) in self.elements.iter().zip(&e.elements) {
             if st.past_table {
-                return Err(format!(
-                    "{} is driven past its force-deflection table ({:.1} mm)",
-                    el.name,
-                    st.deflection.deflection.norm() * 1e3
-                ));
+                return Err(format!("{} is driven past its force-deflection table ({:.1} mm)", el.name, st.deflection.deflection.norm() * 1e3));
             }
         }
         Ok(())

@@ -83,41 +83,22 @@ pub struct ProfilePoints {
 }
 
 fn parse_error(source: &str, line: usize, message: impl Into<String>) -> ProfileError {
-    ProfileError::Parse {
-        source: source.to_string(),
-        line,
-        message: message.into(),
-    }
+    ProfileError::Parse { source: source.to_string(), line, message: message.into() }
 }
 
 fn number(source: &str, line: usize, text: &str) -> Result<f64, ProfileError> {
     match text.trim().parse::<f64>() {
         Ok(v) if v.is_finite() => Ok(v),
-        _ => Err(parse_error(
-            source,
-            line,
-            format!("\"{}\" is not a number", text.trim()),
-        )),
+        _ => Err(parse_error(source, line, format!("\"{}\" is not a number", text.trim()))),
     }
 }
 
 /// The kind a caller gives, checked against the one a file states.
-fn agree(
-    source: &str,
-    line: usize,
-    given: Option<Kind>,
-    stated: Option<Kind>,
-) -> Result<Option<Kind>, ProfileError> {
+fn agree(source: &str, line: usize, given: Option<Kind>, stated: Option<Kind>) -> Result<Option<Kind>, ProfileError> {
     match (given, stated) {
-        (Some(g), Some(s)) if g != s => Err(parse_error(
-            source,
-            line,
-            format!(
-                "a {} profile was expected, the file holds a {} profile",
-                name_of(g),
-                name_of(s)
-            ),
-        )),
+        (Some(g), Some(s)) if g != s => {
+            Err(parse_error(source, line, format!("a {} profile was expected, the file holds a {} profile", name_of(g), name_of(s))))
+        }
         (g, s) => Ok(s.or(g)),
     }
 }
@@ -131,9 +112,7 @@ fn name_of(kind: Kind) -> &'static str {
 
 /// Splits a data line at blanks, TABs, commas and semicolons.
 fn fields(line: &str) -> Vec<&str> {
-    line.split(|c: char| c.is_whitespace() || c == ',' || c == ';')
-        .filter(|s| !s.is_empty())
-        .collect()
+    line.split(|c: char| c.is_whitespace() || c == ',' || c == ';').filter(|s| !s.is_empty()).collect()
 }
 
 // ---------------------------------------------------------------------------------
@@ -164,11 +143,7 @@ fn flag(source: &str, line: usize, key: &str, value: &str) -> Result<bool, Profi
 
 /// Reads a SIMPACK profile (module documentation); `kind` is what the caller (or
 /// the extension) expects, if anything.
-pub fn parse_simpack(
-    text: &str,
-    source: &str,
-    kind: Option<Kind>,
-) -> Result<ProfilePoints, ProfileError> {
+pub fn parse_simpack(text: &str, source: &str, kind: Option<Kind>) -> Result<ProfilePoints, ProfileError> {
     #[derive(PartialEq, Clone, Copy)]
     enum Section {
         Outside,
@@ -190,9 +165,7 @@ pub fn parse_simpack(
     for (index, raw) in text.lines().enumerate() {
         let line = index + 1;
         last_line = line;
-        let content = strip_simpack_comment(raw)
-            .ok_or_else(|| parse_error(source, line, "a quote (') is not closed on this line"))?
-            .trim();
+        let content = strip_simpack_comment(raw).ok_or_else(|| parse_error(source, line, "a quote (') is not closed on this line"))?.trim();
         if content.is_empty() {
             continue;
         }
@@ -263,14 +236,7 @@ pub fn parse_simpack(
         if section == Section::Points {
             let f = fields(content);
             if f.len() < 2 || f.len() > 3 {
-                return Err(parse_error(
-                    source,
-                    line,
-                    format!(
-                        "a point needs y, z and an optional weight, found {} values",
-                        f.len()
-                    ),
-                ));
+                return Err(parse_error(source, line, format!("a point needs y, z and an optional weight, found {} values", f.len())));
             }
             points.push((number(source, line, f[0])?, number(source, line, f[1])?));
             if f.len() == 3 {
@@ -279,11 +245,7 @@ pub fn parse_simpack(
             continue;
         }
         let Some((key, value)) = content.split_once('=') else {
-            return Err(parse_error(
-                source,
-                line,
-                format!("unexpected \"{content}\""),
-            ));
+            return Err(parse_error(source, line, format!("unexpected \"{content}\"")));
         };
         let (key, value) = (key.trim(), value.trim());
         match (section, key) {
@@ -299,13 +261,7 @@ pub fn parse_simpack(
                 let k = match code.map(|c| c as i64) {
                     Some(0) => Kind::Rail,
                     Some(1) => Kind::Wheel,
-                    _ => {
-                        return Err(parse_error(
-                            source,
-                            line,
-                            format!("type = {value}: 0 (rail) or 1 (wheel) expected"),
-                        ))
-                    }
+                    _ => return Err(parse_error(source, line, format!("type = {value}: 0 (rail) or 1 (wheel) expected"))),
                 };
                 stated = Some((k, line));
             }
@@ -341,13 +297,7 @@ pub fn parse_simpack(
             // Descriptive (file, type of the original data) or unknown: SIMPACK
             // writes more keywords than CONTACT knows, and none moves the points.
             (Section::Spline | Section::Header, _) => {}
-            (_, _) => {
-                return Err(parse_error(
-                    source,
-                    line,
-                    format!("\"{key}\" outside a section"),
-                ))
-            }
+            (_, _) => return Err(parse_error(source, line, format!("\"{key}\" outside a section"))),
         }
     }
     let missing = match section {
@@ -357,22 +307,14 @@ pub fn parse_simpack(
         Section::Points => Some("point.end"),
     };
     if let Some(m) = missing {
-        return Err(parse_error(
-            source,
-            last_line,
-            format!("end of file without {m} (section opened at line {begin_line})"),
-        ));
+        return Err(parse_error(source, last_line, format!("end of file without {m} (section opened at line {begin_line})")));
     }
     let kind = match stated {
         Some((k, line)) => agree(source, line, kind, Some(k))?.unwrap(),
         None => kind.ok_or_else(|| parse_error(source, 0, "no header type and no kind given"))?,
     };
     if points.is_empty() {
-        return Err(parse_error(
-            source,
-            0,
-            "no points (point.begin … point.end)",
-        ));
+        return Err(parse_error(source, 0, "no points (point.begin … point.end)"));
     }
     for p in &mut points {
         p.0 += shift_y;
@@ -401,11 +343,7 @@ pub fn parse_simpack(
     }
     Ok(ProfilePoints {
         kind,
-        name: if comment.is_empty() {
-            source.to_string()
-        } else {
-            comment
-        },
+        name: if comment.is_empty() { source.to_string() } else { comment },
         y: points.iter().map(|p| p.0).collect(),
         // CONTACT's z is downwards.
         z: points.iter().map(|p| -p.1).collect(),
@@ -442,11 +380,7 @@ pub fn parse_miniprof(text: &str, source: &str, kind: Kind) -> Result<ProfilePoi
         if let Some((key, value)) = content.split_once('=') {
             seen_key = true;
             if !in_header || !x.is_empty() {
-                return Err(parse_error(
-                    source,
-                    line,
-                    format!("key \"{}\" after the data", key.trim()),
-                ));
+                return Err(parse_error(source, line, format!("key \"{}\" after the data", key.trim())));
             }
             let (key, value) = (key.trim(), value.trim());
             match key {
@@ -454,11 +388,7 @@ pub fn parse_miniprof(text: &str, source: &str, kind: Kind) -> Result<ProfilePoi
                     let names: Vec<&str> = value.split(',').map(str::trim).collect();
                     let find = |c: &str| names.iter().position(|n| *n == c);
                     let (Some(cx), Some(cy)) = (find("X"), find("Y")) else {
-                        return Err(parse_error(
-                            source,
-                            line,
-                            format!("ColumnDef \"{value}\" lacks X or Y"),
-                        ));
+                        return Err(parse_error(source, line, format!("ColumnDef \"{value}\" lacks X or Y")));
                     };
                     (column_x, column_y, columns) = (cx, cy, names.len());
                 }
@@ -479,11 +409,7 @@ pub fn parse_miniprof(text: &str, source: &str, kind: Kind) -> Result<ProfilePoi
         in_header = false;
         let f = fields(content);
         if f.len() < columns {
-            return Err(parse_error(
-                source,
-                line,
-                format!("{} values, the ColumnDef names {columns} columns", f.len()),
-            ));
+            return Err(parse_error(source, line, format!("{} values, the ColumnDef names {columns} columns", f.len())));
         }
         x.push(number(source, line, f[column_x])? + x_offset);
         y.push(number(source, line, f[column_y])? + y_offset);
@@ -493,11 +419,7 @@ pub fn parse_miniprof(text: &str, source: &str, kind: Kind) -> Result<ProfilePoi
     }
     if let Some((n, line)) = expected {
         if n != x.len() {
-            return Err(parse_error(
-                source,
-                line,
-                format!("XYPoints = {n}, but {} points follow", x.len()),
-            ));
+            return Err(parse_error(source, line, format!("XYPoints = {n}, but {} points follow", x.len())));
         }
     }
     let mut z: Vec<f64> = y.iter().map(|v| v * 1e-3).collect();
@@ -514,23 +436,12 @@ pub fn parse_miniprof(text: &str, source: &str, kind: Kind) -> Result<ProfilePoi
     }
     if kind == Kind::Wheel {
         let tip = extrema(&z).0;
-        let (a, b) = y
-            .iter()
-            .fold((f64::MAX, f64::MIN), |(a, b), &v| (a.min(v), b.max(v)));
+        let (a, b) = y.iter().fold((f64::MAX, f64::MIN), |(a, b), &v| (a.min(v), b.max(v)));
         if interior(tip) && y[tip] > 0.5 * (a + b) {
             y.iter_mut().for_each(|v| *v = -*v);
         }
     }
-    Ok(ProfilePoints {
-        kind,
-        name: if name.is_empty() {
-            source.to_string()
-        } else {
-            name
-        },
-        y,
-        z,
-    })
+    Ok(ProfilePoints { kind, name: if name.is_empty() { source.to_string() } else { name }, y, z })
 }
 
 /// Indices of the minimum and the maximum.
@@ -552,22 +463,13 @@ fn extrema(v: &[f64]) -> (usize, usize) {
 // Plain text
 
 /// Reads plain two-column text (module documentation).
-pub fn parse_plain(
-    text: &str,
-    source: &str,
-    kind: Option<Kind>,
-) -> Result<ProfilePoints, ProfileError> {
+pub fn parse_plain(text: &str, source: &str, kind: Option<Kind>) -> Result<ProfilePoints, ProfileError> {
     let mut y = Vec::new();
     let mut z = Vec::new();
     let mut header_allowed = true;
     for (index, raw) in text.lines().enumerate() {
         let line = index + 1;
-        let content = raw
-            .split('#')
-            .next()
-            .unwrap_or("")
-            .trim()
-            .trim_start_matches('\u{feff}');
+        let content = raw.split('#').next().unwrap_or("").trim().trim_start_matches('\u{feff}');
         if content.is_empty() {
             continue;
         }
@@ -579,11 +481,7 @@ pub fn parse_plain(
         }
         header_allowed = false;
         if f.len() < 2 {
-            return Err(parse_error(
-                source,
-                line,
-                format!("two values y z expected, found {}", f.len()),
-            ));
+            return Err(parse_error(source, line, format!("two values y z expected, found {}", f.len())));
         }
         y.push(number(source, line, f[0])? * 1e-3);
         z.push(number(source, line, f[1])? * 1e-3);
@@ -593,20 +491,9 @@ pub fn parse_plain(
     }
     let kind = match kind {
         Some(k) => k,
-        None => guess_kind(&z).ok_or_else(|| {
-            parse_error(
-                source,
-                0,
-                "cannot tell a wheel from a rail by the shape; give the kind",
-            )
-        })?,
+        None => guess_kind(&z).ok_or_else(|| parse_error(source, 0, "cannot tell a wheel from a rail by the shape; give the kind"))?,
     };
-    Ok(ProfilePoints {
-        kind,
-        name: source.to_string(),
-        y,
-        z,
-    })
+    Ok(ProfilePoints { kind, name: source.to_string(), y, z })
 }
 
 /// A wheel has an interior minimum (the flange tip) and no interior maximum, a rail
@@ -635,11 +522,7 @@ impl Profile {
 
     /// As [`Profile::read`] with a smoothing tolerance [m] (0 interpolates the
     /// cleaned points).
-    pub fn read_with_tolerance(
-        path: impl AsRef<Path>,
-        kind: Option<Kind>,
-        tolerance: f64,
-    ) -> Result<Self, ProfileError> {
+    pub fn read_with_tolerance(path: impl AsRef<Path>, kind: Option<Kind>, tolerance: f64) -> Result<Self, ProfileError> {
         let points = read_points(path.as_ref(), kind)?;
         Profile::from_measured(points.kind, &points.name, &points.y, &points.z, tolerance)
     }
@@ -657,15 +540,8 @@ impl Profile {
             Kind::Wheel => 1,
         };
         let _ = writeln!(s, "! SIMPACK profile written by railfmu: right side, y to the field side, z downwards, mm");
-        let _ = writeln!(
-            s,
-            "header.begin\n  version = 1\n  type = {kind}\nheader.end"
-        );
-        let _ = writeln!(
-            s,
-            "spline.begin\n  comment = '{}'",
-            self.name.replace(['\'', '!', '%'], " ")
-        );
+        let _ = writeln!(s, "header.begin\n  version = 1\n  type = {kind}\nheader.end");
+        let _ = writeln!(s, "spline.begin\n  comment = '{}'", self.name.replace(['\'', '!', '%'], " "));
         let _ = writeln!(s, "  units.len.f = 1000\n  units.ang.f = 1\n  point.begin");
         let (y, z) = self.node_points();
         for (y, z) in y.iter().zip(z) {
@@ -678,11 +554,7 @@ impl Profile {
     /// The profile as a MiniProf file (mm, canonical orientation).
     pub fn to_miniprof(&self) -> String {
         let (y, z) = self.node_points();
-        let mut s = format!(
-            "Filename={}\nColumnDef=X,Y\nXYPoints={}\n\n",
-            self.name,
-            y.len()
-        );
+        let mut s = format!("Filename={}\nColumnDef=X,Y\nXYPoints={}\n\n", self.name, y.len());
         for (y, z) in y.iter().zip(z) {
             let _ = writeln!(s, "{:.12e} {:.12e}", y * 1e3, z * 1e3);
         }
@@ -692,11 +564,7 @@ impl Profile {
     /// The profile as plain text: `y z` in mm, canonical, after a comment line.
     pub fn to_plain(&self) -> String {
         let (y, z) = self.node_points();
-        let mut s = format!(
-            "# {} ({}): y [mm] to the field side, z [mm] upwards\n",
-            self.name.replace(['\n', '#'], " "),
-            name_of(self.kind)
-        );
+        let mut s = format!("# {} ({}): y [mm] to the field side, z [mm] upwards\n", self.name.replace(['\n', '#'], " "), name_of(self.kind));
         for (y, z) in y.iter().zip(z) {
             let _ = writeln!(s, "{:.12e} {:.12e}", y * 1e3, z * 1e3);
         }
@@ -741,13 +609,11 @@ impl Profile {
 
 /// Writes a file; a failure is reported as a [`ProfileError::Parse`] naming it.
 fn write_text(path: &Path, text: &str) -> Result<(), ProfileError> {
-    std::fs::write(path, text)
-        .map_err(|e| parse_error(&path.display().to_string(), 0, format!("cannot write: {e}")))
+    std::fs::write(path, text).map_err(|e| parse_error(&path.display().to_string(), 0, format!("cannot write: {e}")))
 }
 
 fn unknown_extension() -> String {
-    "unknown profile file extension; known: .prw, .prr (SIMPACK), .whl, .ban (MiniProf), .txt, .dat, .csv (plain)"
-        .to_string()
+    "unknown profile file extension; known: .prw, .prr (SIMPACK), .whl, .ban (MiniProf), .txt, .dat, .csv (plain)".to_string()
 }
 
 /// Largest profile file read [bytes]: a measured profile has a few thousand points
@@ -786,9 +652,10 @@ fn plausible(p: &ProfilePoints) -> Result<(), String> {
             (z1 - ends) * 1e3
         )),
         Kind::Wheel if height < 1e-3 => Err("the wheel profile is flat (it rises by less than 1 mm over its width): no flange, no conicity".into()),
-        Kind::Rail if z[0] == z1 || z[n - 1] == z1 => Err(
-            "a rail profile has its crown, the highest point, inside the profile, but this one's lies at an end: is it upside down, or a wheel profile?".into(),
-        ),
+        Kind::Rail if z[0] == z1 || z[n - 1] == z1 => {
+            Err("a rail profile has its crown, the highest point, inside the profile, but this one's lies at an end: is it upside down, or a wheel profile?"
+                .into())
+        }
         _ => Ok(()),
     }
 }
@@ -806,19 +673,16 @@ pub fn read_points(path: &Path, kind: Option<Kind>) -> Result<ProfilePoints, Pro
     let text = text.strip_prefix('\u{feff}').unwrap_or(&text);
     let points = match format {
         Format::Simpack => parse_simpack(text, &source, kind),
-        Format::MiniProf => parse_miniprof(
-            text,
-            &source,
-            kind.expect("MiniProf extensions fix the kind"),
-        ),
+        Format::MiniProf => parse_miniprof(text, &source, kind.expect("MiniProf extensions fix the kind")),
         Format::Plain => parse_plain(text, &source, kind),
     }?;
     plausible(&points).map_err(|m| parse_error(&source, 0, m))?;
     if points.y.len() > MAX_POINTS {
-        return Err(parse_error(&source, 0, format!(
-            "{} points, more than the {MAX_POINTS} a profile may have (a measured profile has a few thousand): thin the points",
-            points.y.len()
-        )));
+        return Err(parse_error(
+            &source,
+            0,
+            format!("{} points, more than the {MAX_POINTS} a profile may have (a measured profile has a few thousand): thin the points", points.y.len()),
+        ));
     }
     Ok(points)
 }
@@ -865,10 +729,7 @@ mod tests {
             assert_eq!(back.spline().nodes().len(), y.len(), "{file}");
             for (i, (&y, &z)) in y.iter().zip(z).enumerate() {
                 let (by, bz) = (back.spline().nodes()[i], back.spline().values()[i]);
-                assert!(
-                    (by - y).abs() < 1e-14 && (bz - z).abs() < 1e-14,
-                    "{file} node {i}"
-                );
+                assert!((by - y).abs() < 1e-14 && (bz - z).abs() < 1e-14, "{file} node {i}");
             }
             let smoothed = Profile::read(&path, kind).unwrap();
             // Normal to the profile, as the tolerance counts.
@@ -876,11 +737,7 @@ mod tests {
                 let (v, d, _) = smoothed.evaluate(y);
                 (v - z).abs() / (1.0 + d * d).sqrt()
             };
-            let (worst, at) = y
-                .iter()
-                .zip(z)
-                .map(|(&y, &z)| (normal(y, z), y))
-                .fold((0.0, 0.0), |a, b| if b.0 > a.0 { b } else { a });
+            let (worst, at) = y.iter().zip(z).map(|(&y, &z)| (normal(y, z), y)).fold((0.0, 0.0), |a, b| if b.0 > a.0 { b } else { a });
             assert!(worst < 0.5 * DEFAULT_TOLERANCE, "{file}: {worst} at {at}");
             std::fs::remove_file(&path).unwrap();
         }
@@ -949,32 +806,18 @@ spline.end
         assert_eq!(p.kind, Kind::Wheel);
         assert_eq!(p.name, "test wheel ! not a comment");
         // Shifted by +1, mirrored, reversed, mm → m, z flipped to upwards.
-        let y: Vec<f64> = [8.0, 3.0, -2.0, -7.0, -12.0]
-            .iter()
-            .map(|v| v * 1e-3)
-            .collect();
-        let z: Vec<f64> = [-1.0, -0.5, 0.0, 0.5, 1.0]
-            .iter()
-            .map(|v| v * 1e-3)
-            .collect();
+        let y: Vec<f64> = [8.0, 3.0, -2.0, -7.0, -12.0].iter().map(|v| v * 1e-3).collect();
+        let z: Vec<f64> = [-1.0, -0.5, 0.0, 0.5, 1.0].iter().map(|v| v * 1e-3).collect();
         for i in 0..5 {
-            assert!(
-                (p.y[i] - y[i]).abs() < 1e-15 && (p.z[i] - z[i]).abs() < 1e-15,
-                "{i}: {p:?}"
-            );
+            assert!((p.y[i] - y[i]).abs() < 1e-15 && (p.z[i] - z[i]).abs() < 1e-15, "{i}: {p:?}");
         }
         // Bounds apply when min < max, after the shift: of 12, 7, 2, −3, −8 those in
         // [−4, 8] are 7, 2, −3.
-        let bounded = WHEEL
-            .replace("bound.y.min = 1", "bound.y.min = -4")
-            .replace("bound.y.max = 0", "bound.y.max = 8");
+        let bounded = WHEEL.replace("bound.y.min = 1", "bound.y.min = -4").replace("bound.y.max = 0", "bound.y.max = 8");
         let b = parse_simpack(&bounded, "w.prw", None).unwrap();
         assert_eq!(b.y.len(), 3);
         // z clipping.
-        let clipped = WHEEL.replace(
-            "shift.z = 0.0",
-            "shift.z = 0.0\n  bound.z.min = -0.6\n  bound.z.max = 2",
-        );
+        let clipped = WHEEL.replace("shift.z = 0.0", "shift.z = 0.0\n  bound.z.min = -0.6\n  bound.z.max = 2");
         let c = parse_simpack(&clipped, "w.prw", None).unwrap();
         assert!(c.z.iter().all(|&z| z <= 0.6e-3 + 1e-18), "{:?}", c.z);
         // Without units.len.f the values are metres.
@@ -988,68 +831,33 @@ spline.end
 
     #[test]
     fn malformed_simpack_files() {
-        let (line, m) = parse_err(parse_simpack(
-            &WHEEL.replace("  point.end\n", ""),
-            "w.prw",
-            None,
-        ));
-        assert!(
-            m.contains("point.end") && m.contains("line 15") && line == 21,
-            "{line} {m}"
-        );
+        let (line, m) = parse_err(parse_simpack(&WHEEL.replace("  point.end\n", ""), "w.prw", None));
+        assert!(m.contains("point.end") && m.contains("line 15") && line == 21, "{line} {m}");
         let truncated = WHEEL.replace("  point.end\nspline.end\n", "");
         let (line, m) = parse_err(parse_simpack(&truncated, "w.prw", None));
-        assert!(
-            m.contains("end of file") && m.contains("point.end") && line == 20,
-            "{line} {m}"
-        );
-        let (line, m) = parse_err(parse_simpack(
-            &WHEEL.replace("6.0\t-0.5", "6.0\tabc"),
-            "w.prw",
-            None,
-        ));
+        assert!(m.contains("end of file") && m.contains("point.end") && line == 20, "{line} {m}");
+        let (line, m) = parse_err(parse_simpack(&WHEEL.replace("6.0\t-0.5", "6.0\tabc"), "w.prw", None));
         assert!(line == 17 && m.contains("abc"), "{line} {m}");
-        let (line, m) = parse_err(parse_simpack(
-            &WHEEL.replace("type = 1", "type = 2"),
-            "w.prw",
-            None,
-        ));
+        let (line, m) = parse_err(parse_simpack(&WHEEL.replace("type = 1", "type = 2"), "w.prw", None));
         assert!(line == 4 && m.contains("type"), "{line} {m}");
         let (line, m) = parse_err(parse_simpack(WHEEL, "w.prr", Some(Kind::Rail)));
-        assert!(
-            line == 4 && m.contains("rail") && m.contains("wheel"),
-            "{line} {m}"
-        );
+        assert!(line == 4 && m.contains("rail") && m.contains("wheel"), "{line} {m}");
         let (_, m) = parse_err(parse_simpack("", "e.prr", Some(Kind::Rail)));
         assert!(m.contains("no points"), "{m}");
         let (_, m) = parse_err(parse_simpack(&WHEEL.replace("type = 1", ""), "w.txt", None));
         assert!(m.contains("kind"), "{m}");
-        let (line, _) = parse_err(parse_simpack(
-            &WHEEL.replace("inversion = 1", "rotate = 0.1"),
-            "w.prw",
-            None,
-        ));
+        let (line, _) = parse_err(parse_simpack(&WHEEL.replace("inversion = 1", "rotate = 0.1"), "w.prw", None));
         assert_eq!(line, 13);
-        let (line, m) = parse_err(parse_simpack(
-            &WHEEL.replace("-4.0\t0.5", "-4.0"),
-            "w.prw",
-            None,
-        ));
+        let (line, m) = parse_err(parse_simpack(&WHEEL.replace("-4.0\t0.5", "-4.0"), "w.prw", None));
         assert!(line == 19 && m.contains("1 values"), "{line} {m}");
-        let (line, _) = parse_err(parse_simpack(
-            &WHEEL.replace("header.end", "spline.end"),
-            "w.prw",
-            None,
-        ));
+        let (line, _) = parse_err(parse_simpack(&WHEEL.replace("header.end", "spline.end"), "w.prw", None));
         assert_eq!(line, 5);
         // A file that does not exist, or of an unknown extension, names itself.
         match Profile::read("/nonexistent/x.prr", None) {
             Err(ProfileError::Parse { source, .. }) => assert!(source.contains("x.prr")),
             other => panic!("{other:?}"),
         }
-        assert!(
-            matches!(Profile::read("x.foo", None), Err(ProfileError::Parse { message, .. }) if message.contains(".prw"))
-        );
+        assert!(matches!(Profile::read("x.foo", None), Err(ProfileError::Parse { message, .. }) if message.contains(".prw")));
     }
 
     #[test]
@@ -1066,10 +874,7 @@ spline.end
         let p = parse_miniprof(&text, "w.whl", Kind::Wheel).unwrap();
         assert_eq!(p.y.len(), y.len());
         for i in (0..y.len()).step_by(97) {
-            assert!(
-                (p.y[i] - y[i]).abs() < 1e-13 && (p.z[i] - z[i]).abs() < 1e-13,
-                "{i}"
-            );
+            assert!((p.y[i] - y[i]).abs() < 1e-13 && (p.z[i] - z[i]).abs() < 1e-13, "{i}");
         }
         // A rail with z downwards is flipped too.
         let r = uic60().unwrap();
@@ -1080,29 +885,13 @@ spline.end
         let q = parse_miniprof(&text, "r.ban", Kind::Rail).unwrap();
         assert!(q.z.iter().all(|&z| z <= 1e-15));
         // Malformed: the point count, a key after the data, too few columns, text.
-        let (line, m) = parse_err(parse_miniprof(
-            "XYPoints=3\n\n1 2\n3 4\n",
-            "a.ban",
-            Kind::Rail,
-        ));
+        let (line, m) = parse_err(parse_miniprof("XYPoints=3\n\n1 2\n3 4\n", "a.ban", Kind::Rail));
         assert!(line == 1 && m.contains("XYPoints"), "{line} {m}");
-        let (line, _) = parse_err(parse_miniprof(
-            "ColumnDef=X,Y\n\n1 2\nGauge=3\n",
-            "a.ban",
-            Kind::Rail,
-        ));
+        let (line, _) = parse_err(parse_miniprof("ColumnDef=X,Y\n\n1 2\nGauge=3\n", "a.ban", Kind::Rail));
         assert_eq!(line, 4);
-        let (line, _) = parse_err(parse_miniprof(
-            "ColumnDef=X,Y,K\n\n1 2\n",
-            "a.ban",
-            Kind::Rail,
-        ));
+        let (line, _) = parse_err(parse_miniprof("ColumnDef=X,Y,K\n\n1 2\n", "a.ban", Kind::Rail));
         assert_eq!(line, 3);
-        let (line, m) = parse_err(parse_miniprof(
-            "ColumnDef=X,Y\n\n1 2\n1 x\n",
-            "a.ban",
-            Kind::Rail,
-        ));
+        let (line, m) = parse_err(parse_miniprof("ColumnDef=X,Y\n\n1 2\n1 x\n", "a.ban", Kind::Rail));
         assert!(line == 4 && m.contains('x'));
         let (_, m) = parse_err(parse_miniprof("ColumnDef=X,Y\n", "a.ban", Kind::Rail));
         assert!(m.contains("no points"));
@@ -1112,8 +901,7 @@ spline.end
 
     #[test]
     fn plain_text_separators_header_and_kind() {
-        let text =
-            "\u{feff}y;z  # mm\n# a comment\n-10;-1\n-5,\t0.5\n0 0\n5\t-0.5 # tail\n10 ; -2\n";
+        let text = "\u{feff}y;z  # mm\n# a comment\n-10;-1\n-5,\t0.5\n0 0\n5\t-0.5 # tail\n10 ; -2\n";
         let p = parse_plain(text.trim_start_matches('\u{feff}'), "r.csv", None).unwrap();
         assert_eq!(p.kind, Kind::Rail);
         assert_eq!(p.y, vec![-0.01, -0.005, 0.0, 0.005, 0.01]);
@@ -1122,17 +910,8 @@ spline.end
         assert_eq!(wheel.kind, Kind::Wheel);
         let (_, m) = parse_err(parse_plain("0 0\n1 1\n2 2\n", "cone.txt", None));
         assert!(m.contains("kind"));
-        assert_eq!(
-            parse_plain("0 0\n1 1\n2 2\n", "cone.txt", Some(Kind::Wheel))
-                .unwrap()
-                .kind,
-            Kind::Wheel
-        );
-        let (line, m) = parse_err(parse_plain(
-            "y z\n0 0\nfoo bar\n",
-            "a.txt",
-            Some(Kind::Rail),
-        ));
+        assert_eq!(parse_plain("0 0\n1 1\n2 2\n", "cone.txt", Some(Kind::Wheel)).unwrap().kind, Kind::Wheel);
+        let (line, m) = parse_err(parse_plain("y z\n0 0\nfoo bar\n", "a.txt", Some(Kind::Rail)));
         assert!(line == 3 && m.contains("foo"), "{line} {m}");
         let (line, _) = parse_err(parse_plain("0 0\n1\n", "a.txt", Some(Kind::Rail)));
         assert_eq!(line, 2);
@@ -1141,10 +920,7 @@ spline.end
         // The kind given must agree with the extension's.
         let path = temp("wrong.prw");
         s1002().unwrap().write(&path).unwrap();
-        assert!(matches!(
-            Profile::read(&path, Some(Kind::Rail)),
-            Err(ProfileError::Parse { .. })
-        ));
+        assert!(matches!(Profile::read(&path, Some(Kind::Rail)), Err(ProfileError::Parse { .. })));
         assert!(uic60().unwrap().write(temp("rail.prw")).is_err());
     }
 }

@@ -21,8 +21,7 @@ const SAMPLE_STEP_MM: f64 = 0.05;
 pub const MAX_SLOPE: f64 = 20.0;
 
 /// The names [`builtin`] knows, for messages.
-pub const BUILTIN_NAMES: &str =
-    "S1002, UIC60 (alias 60E1), conical:<gamma> (e.g. conical:0.05), knife-edge or knife-edge:<crown radius in mm>";
+pub const BUILTIN_NAMES: &str = "S1002, UIC60 (alias 60E1), conical:<gamma> (e.g. conical:0.05), knife-edge or knife-edge:<crown radius in mm>";
 
 /// A built-in profile by name (case-insensitive): `S1002`, `UIC60` or `60E1`,
 /// `conical:<gamma>` and `knife-edge[:<crown radius in mm>]`.
@@ -31,12 +30,7 @@ pub fn builtin(name: &str) -> Result<Profile, ProfileError> {
     let lower = trimmed.to_ascii_lowercase();
     let parameter = |prefix: &str| -> Option<Result<f64, ProfileError>> {
         let rest = lower.strip_prefix(prefix)?;
-        Some(rest.trim().parse::<f64>().map_err(|_| {
-            ProfileError::Invalid(format!(
-                "profile \"{trimmed}\": \"{}\" is not a number",
-                rest.trim()
-            ))
-        }))
+        Some(rest.trim().parse::<f64>().map_err(|_| ProfileError::Invalid(format!("profile \"{trimmed}\": \"{}\" is not a number", rest.trim()))))
     };
     match lower.as_str() {
         "s1002" => return s1002(),
@@ -50,20 +44,12 @@ pub fn builtin(name: &str) -> Result<Profile, ProfileError> {
     if let Some(radius) = parameter("knife-edge:") {
         return knife_edge(radius? * 1e-3);
     }
-    Err(ProfileError::Invalid(format!(
-        "unknown profile \"{trimmed}\"; the built-in profiles are {BUILTIN_NAMES}"
-    )))
+    Err(ProfileError::Invalid(format!("unknown profile \"{trimmed}\"; the built-in profiles are {BUILTIN_NAMES}")))
 }
 
 /// A profile sampled from z(y) and dz/dy given in mm between the breaks [mm], each a
 /// node, as the clamped spline through nodes about `step` [mm] apart along the arc.
-fn sample_mm(
-    kind: Kind,
-    name: &str,
-    f: &dyn Fn(f64) -> (f64, f64),
-    breaks: &[f64],
-    step: f64,
-) -> Result<Profile, ProfileError> {
+fn sample_mm(kind: Kind, name: &str, f: &dyn Fn(f64) -> (f64, f64), breaks: &[f64], step: f64) -> Result<Profile, ProfileError> {
     let mut y = Vec::new();
     for w in breaks.windows(2) {
         let (a, b) = (w[0], w[1]);
@@ -101,43 +87,15 @@ fn sample_mm(
 /// H, G, F, E, D, C, B, A of the ORE/UIC definition of S1002 (the tread profile
 /// standardised in EN 13715), as its section bounds and coefficients are reproduced
 /// in the wheel–rail literature and in DLR's S1002 function (H. Netter).
-pub const S1002_JOINTS: [f64; 9] = [
-    -70.0,
-    -62.764705882,
-    -49.662510381,
-    -39.764473993,
-    -38.426669071,
-    -35.0,
-    -26.0,
-    32.15796,
-    60.0,
-];
+pub const S1002_JOINTS: [f64; 9] = [-70.0, -62.764705882, -49.662510381, -39.764473993, -38.426669071, -35.0, -26.0, 32.15796, 60.0];
 
 /// Section B (tread), −26 ≤ y ≤ 32.15796 mm: coefficients of y⁰ … y⁸ of the
 /// downward coordinate F(y) [mm].
-const S1002_B: [f64; 9] = [
-    0.0,
-    -3.358537058e-2,
-    1.565681624e-3,
-    -2.810427944e-5,
-    5.844240864e-8,
-    -1.562379023e-8,
-    5.309217349e-15,
-    -5.957839843e-12,
-    2.646656573e-13,
-];
+const S1002_B: [f64; 9] =
+    [0.0, -3.358537058e-2, 1.565681624e-3, -2.810427944e-5, 5.844240864e-8, -1.562379023e-8, 5.309217349e-15, -5.957839843e-12, 2.646656573e-13];
 
 /// Section C (flange root), −35 ≤ y ≤ −26 mm: coefficients of y⁰ … y⁷ of F(y).
-const S1002_C: [f64; 8] = [
-    -4.320221063e3,
-    -1.038384026e3,
-    -1.065501873e2,
-    -6.051367875,
-    -2.054332446e-1,
-    -4.169739389e-3,
-    -4.687195829e-5,
-    -2.252755540e-7,
-];
+const S1002_C: [f64; 8] = [-4.320221063e3, -1.038384026e3, -1.065501873e2, -6.051367875, -2.054332446e-1, -4.169739389e-3, -4.687195829e-5, -2.252755540e-7];
 
 /// Value and derivative of Σ cₖ yᵏ.
 fn polynomial(c: &[f64], y: f64) -> (f64, f64) {
@@ -173,15 +131,8 @@ fn section_c(y: f64) -> (f64, f64) {
     let l = b - a;
     let t = (y - a) / l;
     let (t2, t3) = (t * t, t * t * t);
-    let value = (2.0 * t3 - 3.0 * t2 + 1.0) * ea
-        + (t3 - 2.0 * t2 + t) * l * sa
-        + (-2.0 * t3 + 3.0 * t2) * eb
-        + (t3 - t2) * l * sb;
-    let slope = ((6.0 * t2 - 6.0 * t) * ea
-        + (3.0 * t2 - 4.0 * t + 1.0) * l * sa
-        + (-6.0 * t2 + 6.0 * t) * eb
-        + (3.0 * t2 - 2.0 * t) * l * sb)
-        / l;
+    let value = (2.0 * t3 - 3.0 * t2 + 1.0) * ea + (t3 - 2.0 * t2 + t) * l * sa + (-2.0 * t3 + 3.0 * t2) * eb + (t3 - t2) * l * sb;
+    let slope = ((6.0 * t2 - 6.0 * t) * ea + (3.0 * t2 - 4.0 * t + 1.0) * l * sa + (-6.0 * t2 + 6.0 * t) * eb + (3.0 * t2 - 2.0 * t) * l * sb) / l;
     let (v, s) = polynomial(&S1002_C, y);
     (v + value, s + slope)
 }
@@ -271,28 +222,16 @@ impl Uic60Head {
     pub fn new() -> Self {
         let (r1, r2, r3) = (Self::R_CROWN, Self::R_SIDE, Self::R_CORNER);
         // Internal tangency: the centres lie |R − r| apart, the joint on their line.
-        let c2 = (
-            Self::SIDE_CENTRE,
-            -r1 + ((r1 - r2).powi(2) - Self::SIDE_CENTRE.powi(2)).sqrt(),
-        );
+        let c2 = (Self::SIDE_CENTRE, -r1 + ((r1 - r2).powi(2) - Self::SIDE_CENTRE.powi(2)).sqrt());
         let joint_300_80 = c2.0 * r1 / (r1 - r2);
         // The flank's outward normal is (1, 1/20)/|…|: the corner centre lies r3 inside
         // the tangent point at the head width.
         let norm = (1.0 + Self::FLANK * Self::FLANK).sqrt();
         let c3y = 0.5 * Self::HEAD_WIDTH - r3 / norm;
-        let c3 = (
-            c3y,
-            c2.1 + ((r2 - r3).powi(2) - (c3y - c2.0).powi(2)).sqrt(),
-        );
+        let c3 = (c3y, c2.1 + ((r2 - r3).powi(2) - (c3y - c2.0).powi(2)).sqrt());
         let joint_80_13 = c2.0 + r2 * (c3.0 - c2.0) / (r2 - r3);
         let flank_point = (c3.0 + r3 / norm, c3.1 + r3 * Self::FLANK / norm);
-        Uic60Head {
-            joint_300_80,
-            joint_80_13,
-            centre_80: c2,
-            centre_13: c3,
-            flank_point,
-        }
+        Uic60Head { joint_300_80, joint_80_13, centre_80: c2, centre_13: c3, flank_point }
     }
 
     /// z(y) and dz/dy [mm], |y| ≤ the flank point.
@@ -327,13 +266,7 @@ pub fn uic60() -> Result<Profile, ProfileError> {
     let head = Uic60Head::new();
     let e = head.flank_point.0;
     let (a, b) = (head.joint_300_80, head.joint_80_13);
-    sample_mm(
-        Kind::Rail,
-        "UIC60",
-        &|y| head.z(y),
-        &[-e, -b, -a, 0.0, a, b, e],
-        SAMPLE_STEP_MM,
-    )
+    sample_mm(Kind::Rail, "UIC60", &|y| head.z(y), &[-e, -b, -a, 0.0, a, b, e], SAMPLE_STEP_MM)
 }
 
 // ---------------------------------------------------------------------------------
@@ -346,21 +279,13 @@ pub const CONICAL_HALF_WIDTH: f64 = 0.065;
 /// |y| ≤ [`CONICAL_HALF_WIDTH`], no flange.
 pub fn conical(gamma: f64) -> Result<Profile, ProfileError> {
     if !(gamma.is_finite() && gamma.abs() < 1.0) {
-        return Err(ProfileError::Invalid(format!(
-            "conicity {gamma} out of range: |γ| < 1 is required"
-        )));
+        return Err(ProfileError::Invalid(format!("conicity {gamma} out of range: |γ| < 1 is required")));
     }
     let n = 26;
-    let y: Vec<f64> = (0..=n)
-        .map(|k| CONICAL_HALF_WIDTH * (2.0 * k as f64 / n as f64 - 1.0))
-        .collect();
+    let y: Vec<f64> = (0..=n).map(|k| CONICAL_HALF_WIDTH * (2.0 * k as f64 / n as f64 - 1.0)).collect();
     let z: Vec<f64> = y.iter().map(|y| gamma * y).collect();
     let spline = CubicSpline::natural(&y, &z)?;
-    Ok(Profile::from_spline(
-        Kind::Wheel,
-        &format!("conical:{gamma}"),
-        spline,
-    ))
+    Ok(Profile::from_spline(Kind::Wheel, &format!("conical:{gamma}"), spline))
 }
 
 /// Crown radius of the default knife-edge rail [m].
@@ -371,9 +296,7 @@ pub const KNIFE_EDGE_RADIUS: f64 = 1e-3;
 /// (so only about 2 radii wide): every wheel touches it at y ≈ 0.
 pub fn knife_edge(radius: f64) -> Result<Profile, ProfileError> {
     if !(radius.is_finite() && radius > 0.0 && radius < 1.0) {
-        return Err(ProfileError::Invalid(format!(
-            "knife-edge crown radius {radius} m out of range (0, 1)"
-        )));
+        return Err(ProfileError::Invalid(format!("knife-edge crown radius {radius} m out of range (0, 1)")));
     }
     let r = radius * 1e3;
     let e = r * MAX_SLOPE / (1.0 + MAX_SLOPE * MAX_SLOPE).sqrt();
@@ -428,10 +351,7 @@ mod tests {
     fn s1002_spline_follows_the_definition() {
         let p = s1002().unwrap();
         let (a, b) = p.domain();
-        assert!(
-            (b - 0.06).abs() < 1e-15 && (a + 0.06997).abs() < 1e-5,
-            "{a} {b}"
-        );
+        assert!((b - 0.06).abs() < 1e-15 && (a + 0.06997).abs() < 1e-5, "{a} {b}");
         let x = p.spline().nodes();
         let mut worst: f64 = 0.0;
         for w in x.windows(2) {
@@ -443,11 +363,7 @@ mod tests {
         // spline's curvature stays within that of the R13 root arc.
         for k in 0..=11000 {
             let y = -0.036 + 1e-6 * k as f64;
-            assert!(
-                curvature(&p, y).abs() < 1.02 / 0.013,
-                "at {y}: {}",
-                curvature(&p, y)
-            );
+            assert!(curvature(&p, y).abs() < 1.02 / 0.013, "at {y}: {}", curvature(&p, y));
         }
         // The end slopes are the definition's: 20 at the flange back, 1/15 outside.
         assert!((p.evaluate(a).1 + MAX_SLOPE).abs() < 1e-9);
@@ -480,18 +396,10 @@ mod tests {
             }
         }
         let thickness = 0.5 * (lo + hi) + 0.070;
-        assert!(
-            (thickness - 0.0325).abs() < 1e-5,
-            "flange thickness {thickness}"
-        );
+        assert!((thickness - 0.0325).abs() < 1e-5, "flange thickness {thickness}");
         // Arc radii of the sections: tip R12 (convex), face R20, flange back R20.5,
         // root R13 (concave).
-        for (y, r) in [
-            (-0.055, 0.012),
-            (-0.045, 0.020),
-            (-0.066, 0.0205),
-            (-0.0367, -0.013),
-        ] {
+        for (y, r) in [(-0.055, 0.012), (-0.045, 0.020), (-0.066, 0.0205), (-0.0367, -0.013)] {
             let k = curvature(&p, y);
             assert!((k * r - 1.0).abs() < 1e-4, "at {y}: R {}", 1.0 / k);
         }
@@ -503,17 +411,11 @@ mod tests {
         // Tangency: value and slope continuous at both joints.
         for y in [h.joint_300_80, h.joint_80_13] {
             let (l, r) = (h.z(y - 1e-9), h.z(y + 1e-9));
-            assert!(
-                (l.0 - r.0).abs() < 1e-9 && (l.1 - r.1).abs() < 1e-6,
-                "at {y}"
-            );
+            assert!((l.0 - r.0).abs() < 1e-9 && (l.1 - r.1).abs() < 1e-6, "at {y}");
         }
         // The flank point: 1:20 slope, at the 72 mm head width, 14.3 mm down.
         let (e, ze) = h.flank_point;
-        assert!(
-            (2.0 * e - 72.0).abs() < 1e-9 && (ze + 14.26).abs() < 0.005,
-            "{e} {ze}"
-        );
+        assert!((2.0 * e - 72.0).abs() < 1e-9 && (ze + 14.26).abs() < 0.005, "{e} {ze}");
         assert!((h.z(e - 1e-12).1 + 20.0).abs() < 1e-3);
         assert!((h.joint_300_80 - 10.5).abs() < 1e-9);
         let p = uic60().unwrap();
@@ -524,13 +426,7 @@ mod tests {
             let y = b * k as f64 / 100.0;
             assert!((p.z(y) - p.z(-y)).abs() < 1e-12);
         }
-        for (y, r) in [
-            (0.0, 0.3),
-            (0.005, 0.3),
-            (0.018, 0.08),
-            (0.031, 0.013),
-            (-0.031, 0.013),
-        ] {
+        for (y, r) in [(0.0, 0.3), (0.005, 0.3), (0.018, 0.08), (0.031, 0.013), (-0.031, 0.013)] {
             let k = curvature(&p, y);
             assert!((k * r + 1.0).abs() < 1e-4, "at {y}: R {}", -1.0 / k);
         }
@@ -587,16 +483,11 @@ mod tests {
         assert!(builtin("knife-edge").is_ok());
         match builtin("S1003") {
             Err(ProfileError::Invalid(m)) => {
-                assert!(
-                    m.contains("S1003") && m.contains("S1002") && m.contains("conical:<gamma>"),
-                    "{m}"
-                )
+                assert!(m.contains("S1003") && m.contains("S1002") && m.contains("conical:<gamma>"), "{m}")
             }
             other => panic!("{other:?}"),
         }
-        assert!(
-            matches!(builtin("conical:abc"), Err(ProfileError::Invalid(m)) if m.contains("abc"))
-        );
+        assert!(matches!(builtin("conical:abc"), Err(ProfileError::Invalid(m)) if m.contains("abc")));
         assert!(matches!(builtin("conical:"), Err(ProfileError::Invalid(_))));
     }
 }

@@ -56,11 +56,7 @@ const HIDDEN_BY: f64 = 1e-8;
 /// strictly increasing y, visible from the mating body, no steep ends.
 pub fn clean(kind: Kind, y: &[f64], z: &[f64]) -> Result<(Vec<f64>, Vec<f64>), ProfileError> {
     if y.len() != z.len() {
-        return Err(SplineError::LengthMismatch {
-            nodes: y.len(),
-            data: z.len(),
-        }
-        .into());
+        return Err(SplineError::LengthMismatch { nodes: y.len(), data: z.len() }.into());
     }
     if let Some(i) = (0..y.len()).find(|&i| !(y[i].is_finite() && z[i].is_finite())) {
         return Err(SplineError::NotFinite(i).into());
@@ -79,14 +75,7 @@ pub fn clean(kind: Kind, y: &[f64], z: &[f64]) -> Result<(Vec<f64>, Vec<f64>), P
     }
     // A polyline with increasing y is a graph and hides nothing (and most files are
     // such): the quadratic search is only for the others.
-    let visible: Vec<(f64, f64)> = if p.windows(2).all(|w| w[1].0 > w[0].0) {
-        p
-    } else {
-        (0..p.len())
-            .filter(|&i| !hidden(&p, i))
-            .map(|i| p[i])
-            .collect()
-    };
+    let visible: Vec<(f64, f64)> = if p.windows(2).all(|w| w[1].0 > w[0].0) { p } else { (0..p.len()).filter(|&i| !hidden(&p, i)).map(|i| p[i]).collect() };
     let mut sorted = visible;
     sorted.sort_by(|a, b| a.0.total_cmp(&b.0));
     // Merge runs of points closer than MERGE_DY to their first one.
@@ -116,10 +105,7 @@ pub fn clean(kind: Kind, y: &[f64], z: &[f64]) -> Result<(Vec<f64>, Vec<f64>), P
     if kept.len() < 2 {
         return Err(SplineError::TooFewNodes(kept.len()).into());
     }
-    Ok((
-        kept.iter().map(|q| q.0).collect(),
-        kept.iter().map(|q| up * q.1).collect(),
-    ))
+    Ok((kept.iter().map(|q| q.0).collect(), kept.iter().map(|q| up * q.1).collect()))
 }
 
 /// Whether point i lies below another segment of the polyline p (seen from above).
@@ -131,11 +117,7 @@ fn hidden(p: &[(f64, f64)], i: usize) -> bool {
         if y < lo.0 || y > hi.0 {
             return false;
         }
-        let over = if hi.0 - lo.0 <= 0.0 {
-            lo.1.max(hi.1)
-        } else {
-            lo.1 + (hi.1 - lo.1) * (y - lo.0) / (hi.0 - lo.0)
-        };
+        let over = if hi.0 - lo.0 <= 0.0 { lo.1.max(hi.1) } else { lo.1 + (hi.1 - lo.1) * (y - lo.0) / (hi.0 - lo.0) };
         over > z + HIDDEN_BY
     })
 }
@@ -144,9 +126,7 @@ fn hidden(p: &[(f64, f64)], i: usize) -> bool {
 /// tolerance [m] ≥ 0.
 pub fn smooth(y: &[f64], z: &[f64], tolerance: f64) -> Result<CubicSpline, ProfileError> {
     if !(tolerance >= 0.0 && tolerance.is_finite()) {
-        return Err(ProfileError::Invalid(format!(
-            "smoothing tolerance {tolerance} m must be finite and ≥ 0"
-        )));
+        return Err(ProfileError::Invalid(format!("smoothing tolerance {tolerance} m must be finite and ≥ 0")));
     }
     if tolerance == 0.0 || y.len() < 3 {
         return Ok(CubicSpline::natural(y, z)?);
@@ -181,11 +161,7 @@ pub fn smooth(y: &[f64], z: &[f64], tolerance: f64) -> Result<CubicSpline, Profi
     let vertical = vec![tolerance; m];
     let (_, lambda) = CubicSpline::smoothing_within(&gy, &gz, &vertical, m as f64)?;
     let h = (y[n - 1] - y[0]) / (n - 1) as f64;
-    let length = if lambda.is_finite() {
-        (lambda * tolerance * tolerance * h).powf(0.25)
-    } else {
-        f64::INFINITY
-    };
+    let length = if lambda.is_finite() { (lambda * tolerance * tolerance * h).powf(0.25) } else { f64::INFINITY };
     let taper = (END_TAPER_LENGTHS * length).min(0.25 * (last - first));
     let dz: Vec<f64> = (0..m)
         .map(|i| {
@@ -214,16 +190,10 @@ const TAPER_MIN: f64 = 0.1;
 /// the last three), on the parabola through them, spaced as the end interval.
 fn ghosts(y: &[f64], z: &[f64], before: bool) -> Vec<(f64, f64)> {
     let parabola = |t: f64| {
-        let l = |i: usize, j: usize, k: usize| {
-            (t - y[j]) * (t - y[k]) / ((y[i] - y[j]) * (y[i] - y[k]))
-        };
+        let l = |i: usize, j: usize, k: usize| (t - y[j]) * (t - y[k]) / ((y[i] - y[j]) * (y[i] - y[k]));
         z[0] * l(0, 1, 2) + z[1] * l(1, 0, 2) + z[2] * l(2, 0, 1)
     };
-    let (origin, h) = if before {
-        (y[0], y[0] - y[1])
-    } else {
-        (y[2], y[2] - y[1])
-    };
+    let (origin, h) = if before { (y[0], y[0] - y[1]) } else { (y[2], y[2] - y[1]) };
     (1..=GHOSTS)
         .map(|k| {
             let t = origin + h * k as f64;
@@ -238,13 +208,7 @@ impl Profile {
     /// undercuts dropped, duplicates merged, steep ends trimmed) and carried by
     /// Reinsch's smoothing spline with the r.m.s. vertical deviation `tolerance` [m]
     /// (e.g. [`DEFAULT_TOLERANCE`]; 0 interpolates). See [`super::measured`].
-    pub fn from_measured(
-        kind: Kind,
-        name: &str,
-        y: &[f64],
-        z: &[f64],
-        tolerance: f64,
-    ) -> Result<Self, ProfileError> {
+    pub fn from_measured(kind: Kind, name: &str, y: &[f64], z: &[f64], tolerance: f64) -> Result<Self, ProfileError> {
         let (y, z) = clean(kind, y, z)?;
         Ok(Profile::from_spline(kind, name, smooth(&y, &z, tolerance)?))
     }
@@ -278,10 +242,7 @@ mod tests {
         y.push(last.0 + 0.002);
         z.push(last.1 + 0.012);
         let (cy, cz) = clean(Kind::Wheel, &y, &z).unwrap();
-        assert!(
-            cy.windows(2).all(|w| w[1] - w[0] >= MERGE_DY),
-            "not increasing"
-        );
+        assert!(cy.windows(2).all(|w| w[1] - w[0] >= MERGE_DY), "not increasing");
         assert_eq!(cy.len(), 61, "{cy:?}");
         assert!((cy[0] - last.0).abs() < 1e-7 && (cz[0] - last.1).abs() < 1e-8);
         // The same points as a rail (seen from above) keep the top of the back face
@@ -307,10 +268,7 @@ mod tests {
                 t += 1e-4;
             }
             let round = |v: f64| (v * 1e9).round() * 1e-9;
-            let z: Vec<f64> = y
-                .iter()
-                .map(|&t| round((r * r - t * t).sqrt() - r))
-                .collect();
+            let z: Vec<f64> = y.iter().map(|&t| round((r * r - t * t).sqrt() - r)).collect();
             let p = Profile::from_measured(Kind::Rail, "arc", &y, &z, DEFAULT_TOLERANCE).unwrap();
             let mut worst: f64 = 0.0;
             for k in 0..=200 {
@@ -334,15 +292,9 @@ mod tests {
         // is dominated by the noise, the smoothed profile's is not.
         let r = 0.08;
         let n = 301;
-        let y: Vec<f64> = (0..n)
-            .map(|i| -0.015 + 0.03 * i as f64 / (n - 1) as f64)
-            .collect();
+        let y: Vec<f64> = (0..n).map(|i| -0.015 + 0.03 * i as f64 / (n - 1) as f64).collect();
         let noise = crate::geometry::test_noise(7, n);
-        let z: Vec<f64> = y
-            .iter()
-            .zip(&noise)
-            .map(|(&t, e)| (r * r - t * t).sqrt() - r + 2e-6 * e)
-            .collect();
+        let z: Vec<f64> = y.iter().zip(&noise).map(|(&t, e)| (r * r - t * t).sqrt() - r + 2e-6 * e).collect();
         let error = |p: &Profile| {
             (0..=300)
                 .map(|k| {
@@ -361,10 +313,7 @@ mod tests {
 
     #[test]
     fn bad_measured_input() {
-        assert!(matches!(
-            Profile::from_measured(Kind::Rail, "x", &[0.0, 1.0], &[0.0], 1e-6),
-            Err(ProfileError::Spline(SplineError::LengthMismatch { .. }))
-        ));
+        assert!(matches!(Profile::from_measured(Kind::Rail, "x", &[0.0, 1.0], &[0.0], 1e-6), Err(ProfileError::Spline(SplineError::LengthMismatch { .. }))));
         assert!(matches!(
             Profile::from_measured(Kind::Rail, "x", &[0.0, f64::NAN, 1.0], &[0.0; 3], 1e-6),
             Err(ProfileError::Spline(SplineError::NotFinite(1)))
@@ -373,9 +322,6 @@ mod tests {
             Profile::from_measured(Kind::Rail, "x", &[0.0, 0.0, 0.0], &[0.0, 1.0, 2.0], 1e-6),
             Err(ProfileError::Spline(SplineError::TooFewNodes(_)))
         ));
-        assert!(matches!(
-            Profile::from_measured(Kind::Rail, "x", &[0.0, 1.0, 2.0], &[0.0; 3], -1.0),
-            Err(ProfileError::Invalid(_))
-        ));
+        assert!(matches!(Profile::from_measured(Kind::Rail, "x", &[0.0, 1.0, 2.0], &[0.0; 3], -1.0), Err(ProfileError::Invalid(_))));
     }
 }

@@ -55,9 +55,7 @@ pub mod generators;
 pub mod measured;
 
 pub use formats::{Format, ProfilePoints};
-pub use generators::{
-    builtin, conical, knife_edge, s1002, uic60, Uic60Head, BUILTIN_NAMES, MAX_SLOPE,
-};
+pub use generators::{builtin, conical, knife_edge, s1002, uic60, Uic60Head, BUILTIN_NAMES, MAX_SLOPE};
 pub use measured::DEFAULT_TOLERANCE;
 
 use crate::geometry::{CubicSpline, Cursor, SplineError};
@@ -77,11 +75,7 @@ pub enum ProfileError {
     Spline(SplineError),
     /// A file that could not be read or parsed: the file (or source name), the line
     /// (1-based, 0 when not line-specific) and what is wrong.
-    Parse {
-        source: String,
-        line: usize,
-        message: String,
-    },
+    Parse { source: String, line: usize, message: String },
     /// An unknown built-in name or an invalid parameter of a generator.
     Invalid(String),
 }
@@ -90,16 +84,8 @@ impl fmt::Display for ProfileError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
             ProfileError::Spline(e) => write!(f, "profile points: {e}"),
-            ProfileError::Parse {
-                source,
-                line: 0,
-                message,
-            } => write!(f, "{source}: {message}"),
-            ProfileError::Parse {
-                source,
-                line,
-                message,
-            } => write!(f, "{source}, line {line}: {message}"),
+            ProfileError::Parse { source, line: 0, message } => write!(f, "{source}: {message}"),
+            ProfileError::Parse { source, line, message } => write!(f, "{source}, line {line}: {message}"),
             ProfileError::Invalid(m) => f.write_str(m),
         }
     }
@@ -125,20 +111,12 @@ impl Profile {
     /// The profile through the points (y, z) [m], y strictly increasing, as an
     /// interpolating natural spline.
     pub fn from_points(kind: Kind, name: &str, y: &[f64], z: &[f64]) -> Result<Self, ProfileError> {
-        Ok(Profile {
-            kind,
-            name: name.to_string(),
-            spline: CubicSpline::natural(y, z)?,
-        })
+        Ok(Profile { kind, name: name.to_string(), spline: CubicSpline::natural(y, z)? })
     }
 
     /// A profile carried by a given spline.
     pub fn from_spline(kind: Kind, name: &str, spline: CubicSpline) -> Self {
-        Profile {
-            kind,
-            name: name.to_string(),
-            spline,
-        }
+        Profile { kind, name: name.to_string(), spline }
     }
 
     pub fn kind(&self) -> Kind {
@@ -178,29 +156,15 @@ impl Profile {
         let x = self.spline.nodes().iter().map(|x| x + dy).collect();
         let v = self.spline.values().iter().map(|v| v + dz).collect();
         let m = self.spline.second_derivatives().to_vec();
-        Profile::from_spline(
-            self.kind,
-            &self.name,
-            CubicSpline::from_second_derivatives(x, v, m),
-        )
+        Profile::from_spline(self.kind, &self.name, CubicSpline::from_second_derivatives(x, v, m))
     }
 
     /// The mirror image y → −y (exactly), e.g. the left profile of a right one.
     pub fn mirrored(&self) -> Profile {
         let x = self.spline.nodes().iter().rev().map(|x| -x).collect();
         let v = self.spline.values().iter().rev().copied().collect();
-        let m = self
-            .spline
-            .second_derivatives()
-            .iter()
-            .rev()
-            .copied()
-            .collect();
-        Profile::from_spline(
-            self.kind,
-            &self.name,
-            CubicSpline::from_second_derivatives(x, v, m),
-        )
+        let m = self.spline.second_derivatives().iter().rev().copied().collect();
+        Profile::from_spline(self.kind, &self.name, CubicSpline::from_second_derivatives(x, v, m))
     }
 
     /// The profile rotated by `angle` [rad] about its origin, counter-clockwise in the
@@ -214,9 +178,7 @@ impl Profile {
     /// exact rotated curve stay below 1e-4 mm.
     pub fn rotated(&self, angle: f64) -> Result<Profile, ProfileError> {
         if !angle.is_finite() || angle.abs() >= 0.5 * std::f64::consts::PI {
-            return Err(ProfileError::Invalid(format!(
-                "rotation angle {angle} rad out of (−π/2, π/2)"
-            )));
+            return Err(ProfileError::Invalid(format!("rotation angle {angle} rad out of (−π/2, π/2)")));
         }
         let (c, s) = (angle.cos(), angle.sin());
         let (ys, zs) = self.arc_samples(5e-5);
@@ -240,10 +202,7 @@ impl Profile {
         let mut ys = vec![x[0]];
         for w in x.windows(2) {
             let h = w[1] - w[0];
-            let slope = [w[0], 0.5 * (w[0] + w[1]), w[1]]
-                .iter()
-                .map(|&t| self.evaluate(t).1.abs())
-                .fold(0.0, f64::max);
+            let slope = [w[0], 0.5 * (w[0] + w[1]), w[1]].iter().map(|&t| self.evaluate(t).1.abs()).fold(0.0, f64::max);
             let k = ((h * (1.0 + slope * slope).sqrt() / step).ceil() as usize).max(1);
             ys.extend((1..=k).map(|j| w[0] + h * j as f64 / k as f64));
         }
@@ -275,11 +234,7 @@ mod tests {
             for k in 0..=100 {
                 let t = a + (b - a) * k as f64 / 100.0;
                 let exact = cz + (r * r - (t - cy).powi(2)).sqrt();
-                assert!(
-                    (q.z(t) - exact).abs() < 1e-9,
-                    "α {alpha} at {t}: {}",
-                    q.z(t) - exact
-                );
+                assert!((q.z(t) - exact).abs() < 1e-9, "α {alpha} at {t}: {}", q.z(t) - exact);
             }
         }
         assert!(matches!(p.rotated(2.0), Err(ProfileError::Invalid(_))));

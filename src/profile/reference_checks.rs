@@ -17,9 +17,7 @@ fn reference_dir() -> Option<PathBuf> {
     candidates.push(root.join("shared/reference/profiles"));
     candidates.push(root.join("../shared/reference/profiles"));
     candidates.push(PathBuf::from("/work/shared/reference/profiles"));
-    candidates
-        .into_iter()
-        .find(|d| d.join("README.md").is_file())
+    candidates.into_iter().find(|d| d.join("README.md").is_file())
 }
 
 /// The path of a reference file, or None (with a note) when the folder is absent.
@@ -116,26 +114,15 @@ fn s1002_against_the_manchester_benchmark_file() {
     assert_eq!(points.kind, Kind::Wheel);
     let s1002 = s1002().unwrap();
     let (dev, at) = deviation(&s1002, &points, -0.0696, 0.060);
-    println!(
-        "S1002 vs MBench_S1002_v3.prw: max normal deviation {:.5} mm at y = {:.2} mm",
-        dev * 1e3,
-        at * 1e3
-    );
+    println!("S1002 vs MBench_S1002_v3.prw: max normal deviation {:.5} mm at y = {:.2} mm", dev * 1e3, at * 1e3);
     assert!(dev < 2e-5, "{dev}");
     // The file as read: flange at negative y, tip 28 mm below the tread datum.
     let read = Profile::read(&path, Some(Kind::Wheel)).unwrap();
     let (tip, ztip) = lowest(&read);
-    assert!(
-        (ztip + 0.028).abs() < 2e-6 && (tip + 0.0549).abs() < 5e-4,
-        "{tip} {ztip}"
-    );
+    assert!((ztip + 0.028).abs() < 2e-6 && (tip + 0.0549).abs() < 5e-4, "{tip} {ztip}");
     assert!(read.z(0.0).abs() < 2e-6);
     let (dev, at) = deviation(&s1002, &points_of(&read), -0.0696, 0.060);
-    println!(
-        "S1002 vs MBench_S1002_v3.prw smoothed: {:.5} mm at y = {:.2} mm",
-        dev * 1e3,
-        at * 1e3
-    );
+    println!("S1002 vs MBench_S1002_v3.prw smoothed: {:.5} mm at y = {:.2} mm", dev * 1e3, at * 1e3);
     assert!(dev < 2e-5, "{dev}");
 }
 
@@ -148,28 +135,18 @@ fn lowest(profile: &Profile) -> (f64, f64) {
             let y = a + (b - a) * k as f64 / n as f64;
             (y, profile.z(y))
         })
-        .fold(
-            (0.0, f64::MAX),
-            |best, p| if p.1 < best.1 { p } else { best },
-        )
+        .fold((0.0, f64::MAX), |best, p| if p.1 < best.1 { p } else { best })
 }
 
 /// A profile's nodes as points.
 fn points_of(p: &Profile) -> ProfilePoints {
-    ProfilePoints {
-        kind: p.kind(),
-        name: p.name().to_string(),
-        y: p.spline().nodes().to_vec(),
-        z: p.spline().values().to_vec(),
-    }
+    ProfilePoints { kind: p.kind(), name: p.name().to_string(), y: p.spline().nodes().to_vec(), z: p.spline().values().to_vec() }
 }
 
 /// The points at most `depth` [m] below the highest of them.
 fn upper_part(points: &ProfilePoints, depth: f64) -> ProfilePoints {
     let top = points.z.iter().cloned().fold(f64::MIN, f64::max);
-    let keep: Vec<usize> = (0..points.y.len())
-        .filter(|&i| points.z[i] >= top - depth)
-        .collect();
+    let keep: Vec<usize> = (0..points.y.len()).filter(|&i| points.z[i] >= top - depth).collect();
     ProfilePoints {
         kind: points.kind,
         name: points.name.clone(),
@@ -197,15 +174,8 @@ fn uic60_against_the_inclined_reference_rails() {
     let points = formats::read_points(&suic, Some(Kind::Rail)).unwrap();
     let inclined = uic60.rotated((1.0f64 / 20.0).atan()).unwrap();
     let (dy, dz) = fit_shift(&inclined, &points);
-    println!(
-        "UIC60 at 1:20 fitted to SUIC519A.dat: shift dy = {:.4} mm, dz = {:.4} mm",
-        dy * 1e3,
-        dz * 1e3
-    );
-    assert!(
-        (dy - 0.0026).abs() < 1e-4,
-        "the head's axis 2.6 mm field-ward (README): {dy}"
-    );
+    println!("UIC60 at 1:20 fitted to SUIC519A.dat: shift dy = {:.4} mm, dz = {:.4} mm", dy * 1e3, dz * 1e3);
+    assert!((dy - 0.0026).abs() < 1e-4, "the head's axis 2.6 mm field-ward (README): {dy}");
     let inclined = inclined.translated(dy, dz);
     let (a, b) = inclined.domain();
     let (all, at_all) = deviation(&inclined, &points, a, b);
@@ -213,19 +183,8 @@ fn uic60_against_the_inclined_reference_rails() {
     let flat = ProfilePoints {
         kind: Kind::Rail,
         name: String::new(),
-        y: points
-            .y
-            .iter()
-            .copied()
-            .filter(|&y| inclined.evaluate(y).1.abs() <= 1.0)
-            .collect(),
-        z: points
-            .y
-            .iter()
-            .zip(&points.z)
-            .filter(|(&y, _)| inclined.evaluate(y).1.abs() <= 1.0)
-            .map(|(_, &z)| z)
-            .collect(),
+        y: points.y.iter().copied().filter(|&y| inclined.evaluate(y).1.abs() <= 1.0).collect(),
+        z: points.y.iter().zip(&points.z).filter(|(&y, _)| inclined.evaluate(y).1.abs() <= 1.0).map(|(_, &z)| z).collect(),
     };
     let (crown, at_crown) = deviation(&inclined, &flat, a, b);
     println!(
@@ -250,38 +209,28 @@ fn uic60_against_the_inclined_reference_rails() {
     let (dev, at) = deviation(&canted, &points, a, b);
     println!(
         "UIC60 at 1:40 vs MBench_UIC60_v3.prr: max normal deviation {:.4} mm at y = {:.2} mm (all of our domain, {:.2} … {:.2} mm)",
-        dev * 1e3, at * 1e3, a * 1e3, b * 1e3
+        dev * 1e3,
+        at * 1e3,
+        a * 1e3,
+        b * 1e3
     );
     assert!(dev < 1e-5, "{dev}");
     let read = Profile::read(&mbench, None).unwrap();
     let (dev, at) = deviation(&canted, &points_of(&read), a, b);
-    println!(
-        "  … the file as read and smoothed: {:.4} mm at y = {:.2} mm",
-        dev * 1e3,
-        at * 1e3
-    );
+    println!("  … the file as read and smoothed: {:.4} mm at y = {:.2} mm", dev * 1e3, at * 1e3);
     assert!(dev < 1.5e-5, "{dev}");
     // Read, the file is a rail with its crown's top at the origin, canted towards the
     // track centre: the head's axis lies 7.5 mm to the gauge side (negative y), so
     // 20 mm from the top the gauge side is still on the R80 arc, the field side on
     // the R13 corner, lower.
     let (_, slope, _) = read.evaluate(0.0);
-    assert!(
-        read.z(0.0).abs() < 1e-6 && slope.abs() < 1e-3,
-        "{} {slope}",
-        read.z(0.0)
-    );
+    assert!(read.z(0.0).abs() < 1e-6 && slope.abs() < 1e-3, "{} {slope}", read.z(0.0));
     assert!(read.z(-0.02) > read.z(0.02) + 1e-3);
 }
 
 #[test]
 fn en15302_wheels_read_in_our_convention() {
-    for file in [
-        "RUIC519A.dat",
-        "RUIC519B.dat",
-        "RUIC519H.dat",
-        "RUIC519I.dat",
-    ] {
+    for file in ["RUIC519A.dat", "RUIC519B.dat", "RUIC519H.dat", "RUIC519I.dat"] {
         let Some(path) = reference(file) else { return };
         let points = formats::read_points(&path, None).unwrap();
         assert_eq!(points.kind, Kind::Wheel, "{file}");
@@ -292,16 +241,17 @@ fn en15302_wheels_read_in_our_convention() {
         let (dev_all, at_all) = deviation(&s1002, &points, -0.0696, 0.060);
         println!(
             "{file}: tip {:.4} mm at y = {:.3} mm; vs S1002 on the flange (−68…−40 mm) {:.4} mm at {:.2} mm, everywhere {:.3} mm at {:.2} mm",
-            ztip * 1e3, tip * 1e3, dev * 1e3, at * 1e3, dev_all * 1e3, at_all * 1e3
+            ztip * 1e3,
+            tip * 1e3,
+            dev * 1e3,
+            at * 1e3,
+            dev_all * 1e3,
+            at_all * 1e3
         );
         assert!((ztip + 0.028).abs() < 5e-6 && (tip + 0.055).abs() < 5e-4);
         // Smoothing moves the file's own points by little more than its tolerance.
         let (own, at_own) = deviation(&read, &points, -1.0, 1.0);
-        println!(
-            "  {file} smoothed vs its points: {:.4} mm at y = {:.2} mm",
-            own * 1e3,
-            at_own * 1e3
-        );
+        println!("  {file} smoothed vs its points: {:.4} mm at y = {:.2} mm", own * 1e3, at_own * 1e3);
         assert!(own < 4.0 * DEFAULT_TOLERANCE, "{own}");
         // Their flanges are S1002's (README); their treads differ by design.
         assert!(dev < 2e-5, "{file}: {dev}");
@@ -318,15 +268,8 @@ fn vertical_sides_are_dropped() {
     let p = Profile::read(&path, None).unwrap();
     assert_eq!(p.kind(), Kind::Rail);
     let (a, b) = p.domain();
-    println!(
-        "uic60_true.prr read: domain {:.4} … {:.4} mm",
-        a * 1e3,
-        b * 1e3
-    );
-    assert!(
-        a > -0.040436 && b < 0.040436 && a < -0.0400 && b > 0.0400,
-        "{a} {b}"
-    );
+    println!("uic60_true.prr read: domain {:.4} … {:.4} mm", a * 1e3, b * 1e3);
+    assert!(a > -0.040436 && b < 0.040436 && a < -0.0400 && b > 0.0400, "{a} {b}");
     println!("  end slopes {:.2} {:.2}", p.evaluate(a).1, p.evaluate(b).1);
     // No wiggle where the corners turn into the (dropped) sides: the head falls away
     // from its top on both sides all the way.

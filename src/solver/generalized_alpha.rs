@@ -86,15 +86,7 @@ impl GeneralizedAlpha {
 
     /// The update for step `h`, with its constants computed once.
     pub fn with_step(&self, h: f64) -> Update {
-        Update {
-            h,
-            hb: h * h * (0.5 - self.beta),
-            ib: 1.0 / (self.beta * h * h),
-            iaf: 1.0 / (1.0 - self.af),
-            am: self.am,
-            af: self.af,
-            gamma: self.gamma,
-        }
+        Update { h, hb: h * h * (0.5 - self.beta), ib: 1.0 / (self.beta * h * h), iaf: 1.0 / (1.0 - self.af), am: self.am, af: self.af, gamma: self.gamma }
     }
 }
 

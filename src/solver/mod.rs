@@ -13,11 +13,11 @@ mod step_cache;
 mod tr_bdf2;
 
 pub use bdf2::Bdf2;
+pub use generalized_alpha::{GeneralizedAlpha, Motion, Update};
 pub use implicit::{Implicit, Method};
 pub use lu::Lu;
-pub use generalized_alpha::{GeneralizedAlpha, Motion, Update};
-pub use step_cache::StepCache;
 pub use newton::Statistics;
+pub use step_cache::StepCache;
 pub use tr_bdf2::{Settings, StepFailure, TrBdf2};
 
 use nalgebra::allocator::Allocator;

@@ -158,7 +158,15 @@ where
     /// Solves Y − c f(Y) = ψ by simplified Newton from `y` (factors of I − c J in
     /// place); returns the iterate and the convergence rate (0 when one correction
     /// sufficed), or None when it diverges.
-    pub fn iterate<S: OdeSystem<Dm>>(&mut self, sys: &S, psi: &OVector<f64, Dm>, mut y: OVector<f64, Dm>, c: f64, x0: &OVector<f64, Dm>, rtol: f64) -> Option<(OVector<f64, Dm>, f64)> {
+    pub fn iterate<S: OdeSystem<Dm>>(
+        &mut self,
+        sys: &S,
+        psi: &OVector<f64, Dm>,
+        mut y: OVector<f64, Dm>,
+        c: f64,
+        x0: &OVector<f64, Dm>,
+        rtol: f64,
+    ) -> Option<(OVector<f64, Dm>, f64)> {
         let mut prev = f64::INFINITY;
         // The rate remembered from earlier solves, relaxed towards 1 (Hairer's
         // faccon = max(faccon, uround)^0.8).

@@ -230,8 +230,7 @@ mod tests {
     #[test]
     fn harmonic_oscillator_converges_with_tolerance() {
         let exact = Vector2::new(10f64.cos(), -10f64.sin());
-        let errs: Vec<f64> =
-            [1e-4, 1e-6, 1e-8].iter().map(|&tol| (run(&Oscillator, Vector2::new(1.0, 0.0), 10.0, tol, 0.5) - exact).norm()).collect();
+        let errs: Vec<f64> = [1e-4, 1e-6, 1e-8].iter().map(|&tol| (run(&Oscillator, Vector2::new(1.0, 0.0), 10.0, tol, 0.5) - exact).norm()).collect();
         // Second order under per-step error control: global error ∝ tol^(2/3), so each
         // factor 100 on the tolerance gains about 20 on the error.
         assert!(errs[0] < 1e-2 && errs[1] < errs[0] / 10.0 && errs[2] < errs[1] / 10.0, "{errs:?}");

@@ -16,11 +16,7 @@ pub fn parse_rows(text: &str, header: &str) -> Result<Vec<(usize, Vec<f64>)>, Ro
     let columns = header.split(',').count();
     // Spreadsheet programs often write a byte-order mark.
     let text = text.strip_prefix('\u{feff}').unwrap_or(text);
-    let mut lines = text
-        .lines()
-        .enumerate()
-        .map(|(i, l)| (i + 1, l.trim()))
-        .filter(|(_, l)| !l.is_empty() && !l.starts_with('#'));
+    let mut lines = text.lines().enumerate().map(|(i, l)| (i + 1, l.trim())).filter(|(_, l)| !l.is_empty() && !l.starts_with('#'));
     let (n, first) = lines.next().ok_or_else(|| err(0, format!("no header line '{header}'")))?;
     if first.replace([' ', '\t'], "") != header {
         return Err(err(n, format!("the header is '{first}', expected '{header}'")));

@@ -34,14 +34,7 @@ pub struct TrackLocal {
 impl TrackLocal {
     pub fn uniform(curvature: f64, superelevation: f64, rail_distance: f64) -> Self {
         let sin_cant = superelevation / rail_distance;
-        TrackLocal {
-            curvature,
-            curvature_rate: 0.0,
-            sin_cant,
-            cos_cant: (1.0 - sin_cant * sin_cant).sqrt(),
-            superelevation,
-            superelevation_rate: 0.0,
-        }
+        TrackLocal { curvature, curvature_rate: 0.0, sin_cant, cos_cant: (1.0 - sin_cant * sin_cant).sqrt(), superelevation, superelevation_rate: 0.0 }
     }
 }
 
@@ -105,11 +98,7 @@ impl Track {
             Track::Uniform(l) => {
                 let k = l.curvature;
                 let yaw = k * s;
-                let position = if k == 0.0 {
-                    Vector3::new(s, 0.0, 0.0)
-                } else {
-                    Vector3::new(yaw.sin() / k, (1.0 - yaw.cos()) / k, 0.0)
-                };
+                let position = if k == 0.0 { Vector3::new(s, 0.0, 0.0) } else { Vector3::new(yaw.sin() / k, (1.0 - yaw.cos()) / k, 0.0) };
                 let roll = -l.sin_cant.asin();
                 let frame = nalgebra::Rotation3::from_euler_angles(roll, 0.0, yaw).into_inner();
                 let superelevation = l.superelevation;

@@ -127,9 +127,9 @@
 //! spec string.
 
 use nalgebra::Complex;
-use std::sync::atomic::{AtomicUsize, Ordering};
 use std::f64::consts::PI;
 use std::path::{Path, PathBuf};
+use std::sync::atomic::{AtomicUsize, Ordering};
 
 /// The header the CSV format requires (first non-comment line).
 pub const CSV_HEADER: &str = "s,alignment,vertical,cross_level,gauge";
@@ -456,8 +456,6 @@ impl Irregularities {
         self.moments.get_or_init(|| spline_moments(&self.grid, &self.values))
     }
 
-
-
     /// The irregularities at station s, their rates d/ds and their second derivatives
     /// d²/ds², on the C2 cubic spline through the samples. Unlike the linear
     /// [`Self::sample`], rails built from it have neither a kink nor a jump of
@@ -668,9 +666,10 @@ impl Synthetic {
         let err = |what: String| format!("{PARAMETER} = '{text}': {what}");
         let mut parts = text.trim().split(':');
         let name = parts.next().unwrap_or("").trim();
-        let spectrum = Spectrum::ALL.into_iter().find(|s| s.name().eq_ignore_ascii_case(name)).ok_or_else(|| {
-            err(format!("unknown spectrum '{name}' (expected FRA1 … FRA6, ERRI-low, ERRI-high, or the name of a .csv file)"))
-        })?;
+        let spectrum = Spectrum::ALL
+            .into_iter()
+            .find(|s| s.name().eq_ignore_ascii_case(name))
+            .ok_or_else(|| err(format!("unknown spectrum '{name}' (expected FRA1 … FRA6, ERRI-low, ERRI-high, or the name of a .csv file)")))?;
         let mut spec = Synthetic { spectrum, seed: DEFAULT_SEED, lambda_min: DEFAULT_LAMBDA_MIN, lambda_max: DEFAULT_LAMBDA_MAX };
         let mut seen: Vec<String> = Vec::new();
         for part in parts {
@@ -1186,10 +1185,7 @@ mod tests {
         Fft::new(n).run(&mut z, false);
         let norm = 2.0 / (n as f64 * w.iter().map(|w| w * w).sum::<f64>());
         let d_omega = 2.0 * PI / (n as f64 * h);
-        bands
-            .iter()
-            .map(|&(a, b)| (1..n / 2).filter(|&m| (a..b).contains(&(m as f64 * d_omega))).map(|m| z[m].norm_sqr() * norm).sum())
-            .collect()
+        bands.iter().map(|&(a, b)| (1..n / 2).filter(|&m| (a..b).contains(&(m as f64 * d_omega))).map(|m| z[m].norm_sqr() * norm).sum()).collect()
     }
 
     #[test]

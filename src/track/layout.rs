@@ -57,7 +57,11 @@ impl Layout {
                 return Err(format!("row {}: a value is not a finite number", i + 1));
             }
             if r.grade.abs() > MAX_GRADE {
-                return Err(format!("row {}: grade {} is steeper than {MAX_GRADE} (rise over run), steeper than any railway: is it in per mille?", i + 1, r.grade));
+                return Err(format!(
+                    "row {}: grade {} is steeper than {MAX_GRADE} (rise over run), steeper than any railway: is it in per mille?",
+                    i + 1,
+                    r.grade
+                ));
             }
             if i > 0 && !(r.s > rows[i - 1].s) {
                 return Err(format!("row {}: station s = {} does not increase (previous {})", i + 1, r.s, rows[i - 1].s));
@@ -206,7 +210,11 @@ mod tests {
         assert_eq!(Layout::parse_json(bare, "b.json").unwrap(), Layout::tangent());
         let e = Layout::parse_json("{\"rows\": [\n{\"s\": 0, \"curvature\": 0, \"grade\": 0}]}", "m.json").unwrap_err();
         assert!(e.starts_with("m.json:"), "{e}");
-        let e = Layout::parse_json(r#"[{"s": 5, "curvature": 0, "superelevation": 0, "grade": 0}, {"s": 5, "curvature": 0, "superelevation": 0, "grade": 0}]"#, "n.json").unwrap_err();
+        let e = Layout::parse_json(
+            r#"[{"s": 5, "curvature": 0, "superelevation": 0, "grade": 0}, {"s": 5, "curvature": 0, "superelevation": 0, "grade": 0}]"#,
+            "n.json",
+        )
+        .unwrap_err();
         assert!(e.contains("n.json") && e.contains("row 2") && e.contains("does not increase"), "{e}");
         let e = Layout::parse_json("[{\"s\": 0, \"curvature\": 0, \"superelevation\": 0, \"grade\": 0, \"cant\": 1}]", "u.json").unwrap_err();
         assert!(e.contains("cant"), "{e}");

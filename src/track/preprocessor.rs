@@ -251,10 +251,7 @@ impl Preprocessor {
     /// deviation along the track frame's y and z axes.
     pub fn irregular_rails(&self, p: &TrackPoint, gauge: f64, d: &RailDeviations) -> (Vector3<f64>, Vector3<f64>) {
         let (y, z) = (p.frame.column(1), p.frame.column(2));
-        (
-            p.position + y * (0.5 * gauge + d.left_lateral) + z * d.left_vertical,
-            p.position + y * (-0.5 * gauge + d.right_lateral) + z * d.right_vertical,
-        )
+        (p.position + y * (0.5 * gauge + d.left_lateral) + z * d.left_vertical, p.position + y * (-0.5 * gauge + d.right_lateral) + z * d.right_vertical)
     }
 }
 

@@ -90,7 +90,9 @@ fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
     let result = match args.first().map(String::as_str) {
         Some("fmu") => fmu(),
-        Some("model-description") => run(cargo().args(["run", "--release", "-p", "railfmu", "--bin", "railfmu", "--", "model-description", "--write", "modelDescription"])),
+        Some("model-description") => {
+            run(cargo().args(["run", "--release", "-p", "railfmu", "--bin", "railfmu", "--", "model-description", "--write", "modelDescription"]))
+        }
         Some("demo") => fmu().and_then(|_| venv()).and_then(|py| {
             // The wheelset demo clears the folder first; the others add to it.
             [("examples/demo.py", "Wheelset"), ("examples/pantograph_demo.py", "PantographCatenary"), ("examples/vehicle_demo.py", "RailVehicle")]
@@ -125,7 +127,11 @@ fn main() -> ExitCode {
             .and_then(|_| venv())
             .and_then(|py| {
                 // The study tool: 1 and 2 Dask workers on a 40-run study, the overhead per run.
-                run(Command::new(py).args(["-m", "railfmu", "bench", "--fmu"]).arg(target().join("fmu/Wheelset.fmu")).arg("--out").arg(target().join("bench/study")))
+                run(Command::new(py)
+                    .args(["-m", "railfmu", "bench", "--fmu"])
+                    .arg(target().join("fmu/Wheelset.fmu"))
+                    .arg("--out")
+                    .arg(target().join("bench/study")))
             }),
         _ => Err("usage: cargo xtask fmu | model-description | demo | test [pytest args] | bench".into()),
     };

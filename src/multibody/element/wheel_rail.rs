@@ -152,7 +152,14 @@ impl Point {
 }
 
 impl WheelRail {
-    pub fn new(body: usize, contact: ContactModel, creep: CreepModel, mu: f64, irregularities: Option<Arc<Irregularities>>, rail_distance: f64) -> Result<Self, String> {
+    pub fn new(
+        body: usize,
+        contact: ContactModel,
+        creep: CreepModel,
+        mu: f64,
+        irregularities: Option<Arc<Irregularities>>,
+        rail_distance: f64,
+    ) -> Result<Self, String> {
         let mut w = WheelRail { body, contact, creep, mu, irregularities, rail_distance, z_centred: 0.0, approach: 0.0, static_load: 0.0 };
         w.z_centred = w.geometry(0.0).ok_or("no wheel/rail contact of the centred wheelset")?.2[0];
         Ok(w)
@@ -219,15 +226,8 @@ impl WheelRail {
             ContactModel::Conical(c) => {
                 let g = c.evaluate(y_r)?;
                 let e = c.semi_distance;
-                let wheel = |w: WheelContact, s: f64| Wheel {
-                    contact: w,
-                    lateral: s * e - y_r,
-                    height: -c.radius,
-                    unit: None,
-                    kalker: None,
-                    points: 1,
-                    wheel_y: 0.0,
-                };
+                let wheel =
+                    |w: WheelContact, s: f64| Wheel { contact: w, lateral: s * e - y_r, height: -c.radius, unit: None, kalker: None, points: 1, wheel_y: 0.0 };
                 // sin φ = k y: φ′ = k/cos φ, φ″ = k² sin φ / cos³ φ.
                 let k = g.roll_per_y * g.cos_roll;
                 let roll2 = k * k * g.sin_roll / g.cos_roll.powi(3);
@@ -408,11 +408,7 @@ impl WheelRail {
                 vertical: total.z,
             }
         };
-        ContactOutputs {
-            left: report(&c.left, &p.points[0], f[0], n[0], e[0]),
-            right: report(&c.right, &p.points[1], f[1], n[1], e[1]),
-            y_rail: c.y_rail,
-        }
+        ContactOutputs { left: report(&c.left, &p.points[0], f[0], n[0], e[0]), right: report(&c.right, &p.points[1], f[1], n[1], e[1]), y_rail: c.y_rail }
     }
 
     /// Solves the wheelset's equations in trajectory coordinates (the embedding):
@@ -607,7 +603,15 @@ impl WheelRail {
                 let kalker = KalkerCoefficients::new(e.a, e.b, self.creep.poisson);
                 let f = self.creep.force((e.a, e.b), &kalker, normal, self.mu, &point.creepage, speed);
                 let force = point.n * normal + point.t1 * f.fx + point.t2 * f.fy;
-                PointLoad { normal, penetration: delta, ellipse: (e.a, e.b), creepage: point.creepage, creep: f, force, moment: point.arm.cross(&force) + point.n * f.mz }
+                PointLoad {
+                    normal,
+                    penetration: delta,
+                    ellipse: (e.a, e.b),
+                    creepage: point.creepage,
+                    creep: f,
+                    force,
+                    moment: point.arm.cross(&force) + point.n * f.mz,
+                }
             });
             wrench.force += force;
             wrench.moment += moment;
