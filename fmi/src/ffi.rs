@@ -139,6 +139,7 @@ pub fn get_version() -> *const c_char {
 ///
 /// # Safety
 /// Pointers as in the FMI 2.0 standard.
+#[allow(clippy::too_many_arguments)] // fmi2Instantiate's own arguments
 pub unsafe fn instantiate(
     registry: &[Factory],
     instance_name: Fmi2String,

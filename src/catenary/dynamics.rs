@@ -525,9 +525,9 @@ impl Catenary {
         } else {
             for i in 0..n {
                 aa[i] += ra * va[i];
-                qa[i] = q1[i];
-                r[i] = g[i];
             }
+            qa[..n].copy_from_slice(&q1[..n]);
+            r[..n].copy_from_slice(&g[..n]);
         }
         self.slack.clear();
         if self.options.nonlinear {

@@ -768,9 +768,9 @@ mod tests {
         // table's E1 test), where ../shared is present; not part of the repository.
         let dir = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../shared/reference/profiles");
         if dir.join("SUIC519A.dat").is_file() && !cfg!(debug_assertions) {
-            let rail = Profile::read(&dir.join("SUIC519A.dat"), Some(Kind::Rail)).unwrap();
+            let rail = Profile::read(dir.join("SUIC519A.dat"), Some(Kind::Rail)).unwrap();
             for w in ["A", "B", "H", "I"] {
-                let wheel = Profile::read(&dir.join(format!("RUIC519{w}.dat")), Some(Kind::Wheel)).unwrap();
+                let wheel = Profile::read(dir.join(format!("RUIC519{w}.dat")), Some(Kind::Wheel)).unwrap();
                 let setup = Setup { inclination: 0.0, gauge_height: 0.014 + 0.4917e-3, ..setup(0.0) };
                 pairs.push((format!("RUIC519{w}/SUIC519A"), WheelRailPair::symmetric(wheel, &rail, setup).unwrap()));
             }

@@ -1042,7 +1042,7 @@ impl Model for RailVehicle {
         let jacobian_speed = r.f64()?;
         // The delay line: its length bounded by what the buffer can hold.
         let count = r.u64()? as usize;
-        if count % 3 != 0 || count / 3 > MAX_DELAY_SAMPLES {
+        if !count.is_multiple_of(3) || count / 3 > MAX_DELAY_SAMPLES {
             return Err(format!("the FMU state holds {count} irregularity samples (at most {})", 3 * MAX_DELAY_SAMPLES));
         }
         let mut samples = VecDeque::with_capacity(count / 3);

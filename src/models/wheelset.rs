@@ -602,6 +602,7 @@ fn wheel_forces_from_array(v: &[f64; WHEEL_FORCE_VALUES]) -> WheelForces {
 /// The integrator in the contact's number of states: six for the rigid contacts,
 /// ten (with vertical displacement and roll) for the elastic one.
 #[derive(Clone)]
+#[allow(clippy::large_enum_variant)] // one per instance, never moved while stepping
 enum Integrator {
     Rigid(Implicit<nalgebra::Const<{ ws::N_RIGID }>>),
     Elastic(Implicit<nalgebra::Const<N_STATES>>),

@@ -64,8 +64,12 @@ impl std::fmt::Debug for Augmented {
     }
 }
 
+/// A body's absolute position, orientation, velocity, angular velocity
+/// and the rate of its Euler parameters.
+type BodyState = (Vector3<f64>, UnitQuaternion<f64>, Vector3<f64>, Vector3<f64>, Quaternion<f64>);
+
 /// The absolute state of body b in x.
-fn body_state(x: &DVector<f64>, b: usize) -> (Vector3<f64>, UnitQuaternion<f64>, Vector3<f64>, Vector3<f64>, Quaternion<f64>) {
+fn body_state(x: &DVector<f64>, b: usize) -> BodyState {
     let o = PER_BODY * b;
     let r = Vector3::new(x[o], x[o + 1], x[o + 2]);
     let raw = Quaternion::new(x[o + 3], x[o + 4], x[o + 5], x[o + 6]);

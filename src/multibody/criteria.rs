@@ -84,7 +84,7 @@ impl SlidingMean {
 
     /// Restores what [`Self::to_vec`] gave; None when the numbers are not samples.
     pub fn from_slice(length: f64, spacing: f64, v: &[f64]) -> Option<Self> {
-        if v.len() % 3 != 0 || !v.iter().all(|x| x.is_finite()) {
+        if !v.len().is_multiple_of(3) || !v.iter().all(|x| x.is_finite()) {
             return None;
         }
         let samples: VecDeque<[f64; 3]> = v.chunks(3).map(|c| [c[0], c[1], c[2]]).collect();

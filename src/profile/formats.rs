@@ -135,8 +135,8 @@ fn strip_simpack_comment(line: &str) -> Option<&str> {
 /// A SIMPACK switch: 0 or 1, nothing else.
 fn flag(source: &str, line: usize, key: &str, value: &str) -> Result<bool, ProfileError> {
     match number(source, line, value)? {
-        x if x == 0.0 => Ok(false),
-        x if x == 1.0 => Ok(true),
+        0.0 => Ok(false),
+        1.0 => Ok(true),
         _ => Err(parse_error(source, line, format!("{key} = {value}: 0 or 1 expected"))),
     }
 }

@@ -174,7 +174,7 @@ impl Preprocessor {
         // The cached interval or its successor (sequential queries), else bisection.
         let k = if inside(k) {
             k
-        } else if k + 1 <= n - 2 && inside(k + 1) {
+        } else if k + 2 < n && inside(k + 1) {
             k + 1
         } else {
             self.knots.partition_point(|kn| kn.s <= s).clamp(1, n - 1) - 1

@@ -6,7 +6,8 @@
 //!   wheelset hunting and curving, a pantograph under the EN 50318:2002 catenary, the
 //!   Manchester vehicle in a curve, hunting and its nonlinear critical speed, and the
 //!   critical-speed study of the Wheelset on S1002/UIC60 (python -m railfmu study)
-//! - `test`: cargo tests, FMU build, and the pytest suite through fmpy
+//! - `test`: `cargo fmt --check`, `cargo clippy -D warnings`, cargo tests, FMU build,
+//!   and the pytest suite through fmpy
 //! - `bench`: build the FMUs and run the benchmarks (FMU stepping, track preprocessing,
 //!   ..., the study tool's scaling over Dask workers and its overhead per run)
 
@@ -86,6 +87,15 @@ fn requirements() -> Result<PathBuf, String> {
     Ok(python)
 }
 
+/// rustfmt and clippy, added through rustup on a toolchain that lacks them.
+fn lint_tools() -> Result<(), String> {
+    let present = |tool: &str| cargo().args([tool, "--version"]).output().is_ok_and(|o| o.status.success());
+    if present("fmt") && present("clippy") {
+        return Ok(());
+    }
+    run(Command::new("rustup").args(["component", "add", "rustfmt", "clippy"]))
+}
+
 fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
     let result = match args.first().map(String::as_str) {
@@ -113,7 +123,10 @@ fn main() -> ExitCode {
                         .arg(target().join("demo/study")))
                 })
         }),
-        Some("test") => run(cargo().args(["test", "--workspace"]))
+        Some("test") => lint_tools()
+            .and_then(|_| run(cargo().args(["fmt", "--all", "--check"])))
+            .and_then(|_| run(cargo().args(["clippy", "--workspace", "--all-targets", "--", "-D", "warnings"])))
+            .and_then(|_| run(cargo().args(["test", "--workspace"])))
             .and_then(|_| fmu())
             .and_then(|_| venv())
             .and_then(|py| run(Command::new(py).args(["-m", "pytest", "tests/python", "-q"]).args(&args[1..]).env("RAILFMU_FMU_DIR", target().join("fmu")))),
