@@ -584,6 +584,10 @@ impl crate::solver::OdeSystem<Dyn> for System<'_> {
             }
         }
     }
+
+    fn second_order(&self) -> Option<usize> {
+        self.derived.augmented.is_none().then(|| self.derived.vehicle.n_free())
+    }
 }
 
 /// The RailVehicle FMU.

@@ -13,6 +13,7 @@
 
 use super::body::{Body, Coords, Mat6, Motion, Role, Wrench, PITCH, ROLL, S, Y, YAW, Z};
 use super::element::{ContactOutputs, Element, ElementState, WheelRail};
+use crate::solver::SmallLu;
 use crate::track::{Track, TrackCursor};
 use nalgebra::{DVector, Vector3};
 use std::cell::RefCell;
@@ -490,7 +491,7 @@ impl Vehicle {
                 r[i] = 0.0;
             }
         }
-        a.lu().solve(&r)
+        Some(SmallLu::new(a)?.solve(&r))
     }
 }
 
@@ -507,5 +508,11 @@ impl crate::solver::OdeSystem<nalgebra::Dyn> for Equations<'_> {
             Ok(e) => e.dx,
             Err(_) => DVector::from_element(x.len(), f64::NAN),
         }
+    }
+
+    /// x = (p, ṗ, S): the rates of the free coordinates are the velocities, the
+    /// station's the prescribed speed (or zero with a free forward motion).
+    fn second_order(&self) -> Option<usize> {
+        Some(self.vehicle.n_free())
     }
 }

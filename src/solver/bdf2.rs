@@ -181,7 +181,7 @@ where
                 }
                 None => (x.clone(), h, 1.0),
             };
-            if !self.newton.factor(beta) {
+            if !self.newton.factor(beta, sys.second_order()) {
                 if !self.newton.renew(sys, x, &mut fresh_jac) {
                     self.h = 0.25 * h;
                 }
@@ -199,8 +199,9 @@ where
             let f1 = (&y - &psi) / beta;
             // The difference to the trapezoidal rule over the same step.
             let trapezoid = &*x + (&f0 + &f1) * (0.5 * h);
-            let est = self.newton.solve(&((&y - trapezoid) * constant));
-            let err = self.newton.norm(&est, x, &y, rtol);
+            let order = if self.previous.is_some() { 3.0 } else { 2.0 };
+            let clamped_below = (0.9 / MAX_RATIO).powf(order);
+            let err = self.newton.filtered_error(&((&y - trapezoid) * constant), x, &y, rtol, clamped_below);
             if !err.is_finite() {
                 self.h = 0.25 * h;
                 if self.h < settings.min_step {
@@ -208,7 +209,6 @@ where
                 }
                 continue;
             }
-            let order = if self.previous.is_some() { 3.0 } else { 2.0 };
             let factor = if err == 0.0 { MAX_RATIO } else { (0.9 * err.powf(-1.0 / order)).clamp(0.2, MAX_RATIO) };
             if err > 1.0 {
                 self.newton.stats.rejected += 1;

@@ -15,7 +15,7 @@ mod tr_bdf2;
 pub use bdf2::Bdf2;
 pub use generalized_alpha::{GeneralizedAlpha, Motion, Update};
 pub use implicit::{Implicit, Method};
-pub use lu::Lu;
+pub use lu::{Lu, SmallLu};
 pub use newton::Statistics;
 pub use step_cache::StepCache;
 pub use tr_bdf2::{Settings, StepFailure, TrBdf2};
@@ -30,6 +30,14 @@ where
     DefaultAllocator: Allocator<D>,
 {
     fn rhs(&self, x: &OVector<f64, D>) -> OVector<f64, D>;
+
+    /// Some(n) when the state is x = (p, v, s) with n positions p whose rates are
+    /// exactly the next n components, ṗ = v, and trailing components s whose rates
+    /// do not depend on x: the integrators then solve their Newton systems for the
+    /// velocities alone.
+    fn second_order(&self) -> Option<usize> {
+        None
+    }
 }
 
 /// Problems with known solutions for the integrators' tests.

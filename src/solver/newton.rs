@@ -7,7 +7,7 @@ use super::lu::Lu;
 use super::tr_bdf2::StepFailure;
 use super::OdeSystem;
 use nalgebra::allocator::Allocator;
-use nalgebra::{DefaultAllocator, Dim, OMatrix, OVector};
+use nalgebra::{DMatrix, DefaultAllocator, Dim, Dyn, OMatrix, OVector};
 use railfmu_fmi::state::{StateReader, StateWriter};
 
 const MAX_NEWTON: usize = 7;
@@ -32,6 +32,36 @@ pub struct Statistics {
     pub jacobians: u64,
 }
 
+/// The factors of the iteration matrix I − c J. For a second-order system, x =
+/// (p, v, s) with ṗ = v and ṡ independent of x (see [`OdeSystem::second_order`]),
+/// J = [[0, I, 0], [A, B, C], [0, 0, 0]] and (I − c J) δ = r reduces to the
+/// velocities:
+/// ```text
+/// (I − c B − c² A) δv = r_v + c (A r_p + C r_s),   δp = r_p + c δv,   δs = r_s
+/// ```
+/// a factorisation of a quarter of the size (an eighth of the work) and about half
+/// the substitution.
+#[derive(Clone, Debug)]
+enum Factors<Dm: Dim>
+where
+    DefaultAllocator: Allocator<Dm, Dm>,
+{
+    Full(Lu<Dm>),
+    SecondOrder { n: usize, lu: Lu<Dyn> },
+}
+
+impl<Dm: Dim> Factors<Dm>
+where
+    DefaultAllocator: Allocator<Dm, Dm>,
+{
+    fn second_order(&self) -> Option<usize> {
+        match self {
+            Factors::Full(_) => None,
+            Factors::SecondOrder { n, .. } => Some(*n),
+        }
+    }
+}
+
 /// The Newton solver's memory over a state of dimension `Dm`: part of the FMU state
 /// ([`Self::write`]), so that a restored run continues bit-identically.
 #[derive(Clone, Debug)]
@@ -45,7 +75,7 @@ where
     /// Per-component absolute scale: atol_i = rtol · scale_i.
     pub(super) scale: OVector<f64, Dm>,
     /// LU factors of I − c J for the c they were made for (derived, not serialized).
-    lu: Option<(f64, Lu<Dm>)>,
+    lu: Option<(f64, Factors<Dm>)>,
     /// The contraction rate θ of the last solve that measured one: with it a first
     /// correction already small enough ends the iteration after one evaluation. It
     /// relaxes towards 1 at every solve that does not measure it, so that a stale
@@ -127,21 +157,60 @@ where
     }
 
     /// Factors I − c J (kept while c stays the same); false when it is singular.
-    pub fn factor(&mut self, c: f64) -> bool {
-        if let Some((l, _)) = &self.lu {
-            if *l == c {
+    /// `second_order`: the system's [`OdeSystem::second_order`].
+    pub fn factor(&mut self, c: f64, second_order: Option<usize>) -> bool {
+        if let Some((l, f)) = &self.lu {
+            if *l == c && f.second_order() == second_order {
                 return true;
             }
         }
-        let (rows, _) = self.scale.shape_generic();
-        let m = OMatrix::<f64, Dm, Dm>::identity_generic(rows, rows) - &self.jac * c;
-        self.lu = Lu::new(m).map(|lu| (c, lu));
+        self.lu = match second_order {
+            Some(n) => {
+                // I − c B − c² A of the velocities (the module's comment of Factors).
+                let (a, b) = (self.jac.view((n, 0), (n, n)), self.jac.view((n, n), (n, n)));
+                let m = DMatrix::identity(n, n) - b * c - a * (c * c);
+                Lu::<Dyn>::new(m).map(|lu| Factors::SecondOrder { n, lu })
+            }
+            None => {
+                let (rows, _) = self.scale.shape_generic();
+                Lu::new(OMatrix::<f64, Dm, Dm>::identity_generic(rows, rows) - &self.jac * c).map(Factors::Full)
+            }
+        }
+        .map(|f| (c, f));
         self.lu.is_some()
     }
 
     /// (I − c J)⁻¹ r with the factors of the last [`Self::factor`].
     pub fn solve(&self, r: &OVector<f64, Dm>) -> OVector<f64, Dm> {
-        self.lu.as_ref().expect("factorised").1.solve(r)
+        let (c, factors) = self.lu.as_ref().expect("factorised");
+        match factors {
+            Factors::Full(lu) => lu.solve(r),
+            Factors::SecondOrder { n, lu } => {
+                let n = *n;
+                let (rp, rv, rs) = (r.rows(0, n), r.rows(n, n), r.rows(2 * n, r.len() - 2 * n));
+                let rhs = rv + (self.jac.view((n, 0), (n, n)) * rp + self.jac.view((n, 2 * n), (n, rs.len())) * rs) * *c;
+                let dv = lu.solve(&rhs);
+                let mut out = r.clone();
+                out.rows_mut(n, n).copy_from(&dv);
+                out.rows_mut(0, n).axpy(*c, &dv, 1.0);
+                out
+            }
+        }
+    }
+
+    /// The error estimate `raw` filtered through (I − c J)⁻¹ (Shampine), as an RMS norm
+    /// in units of the tolerance. The filter damps the estimate's stiff components;
+    /// it amplifies the others by at most 1/(1 − cλ) for a slowly growing mode λ, far
+    /// below ten. So where the raw norm is under a tenth of `clamped_below`, the error
+    /// at which the caller's step proposal reaches its largest ratio anyway, the
+    /// filtered norm would give the same acceptance and proposal: the raw one is
+    /// returned without the substitution (one of the two per step of a smooth run).
+    pub fn filtered_error(&self, raw: &OVector<f64, Dm>, x0: &OVector<f64, Dm>, x1: &OVector<f64, Dm>, rtol: f64, clamped_below: f64) -> f64 {
+        let unfiltered = self.norm(raw, x0, x1, rtol);
+        if unfiltered <= 0.1 * clamped_below {
+            return unfiltered;
+        }
+        self.norm(&self.solve(raw), x0, x1, rtol)
     }
 
     /// The RMS norm of `v` in units of the tolerance at the larger of x0 and x1.
@@ -241,4 +310,41 @@ pub fn landing(h: f64, remaining: f64, t: f64, min_step: f64) -> Result<f64, Ste
         return Err(StepFailure::StepTooSmall { t, h });
     }
     Ok(h)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use nalgebra::DVector;
+
+    #[test]
+    fn second_order_factors_solve_the_full_system() {
+        // x = (p[3], v[3], s[2]): J = [[0, I, 0], [A, B, C], [0, 0, 0]] with
+        // arbitrary A, B, C; the reduced solve equals the full one.
+        let (n, m) = (3, 2);
+        let dim = 2 * n + m;
+        let mut newton = Newton::new(DVector::from_element(dim, 1.0));
+        let mut seed = 12345u64;
+        let mut random = || {
+            seed = seed.wrapping_mul(6364136223846793005).wrapping_add(1442695040888963407);
+            (seed >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
+        };
+        for i in 0..n {
+            newton.jac[(i, n + i)] = 1.0;
+            for j in 0..dim {
+                newton.jac[(n + i, j)] = 50.0 * random();
+            }
+        }
+        let r = DVector::from_fn(dim, |_, _| random());
+        let c = 0.013;
+        assert!(newton.factor(c, None));
+        let full = newton.solve(&r);
+        assert!(newton.factor(c, Some(n)));
+        assert!(matches!(newton.lu, Some((_, Factors::SecondOrder { .. }))));
+        let reduced = newton.solve(&r);
+        assert!((&full - &reduced).norm() < 1e-13 * full.norm(), "{full} {reduced}");
+        // The residual of the full system, against its matrix itself.
+        let matrix = DMatrix::identity(dim, dim) - &newton.jac * c;
+        assert!((matrix * reduced - r).norm() < 1e-13);
+    }
 }

@@ -27,6 +27,8 @@ const D: f64 = 1.0 - SQRT2 / 2.0;
 const W: f64 = SQRT2 / 4.0;
 const BHAT: [f64; 3] = [(1.0 - W) / 3.0, (3.0 * W + 1.0) / 3.0, D / 3.0];
 const B: [f64; 3] = [W, W, D];
+/// Largest ratio of the next step to the last accepted one.
+const MAX_GROWTH: f64 = 5.0;
 
 /// Tunable settings of the integrator.
 #[derive(Clone, Copy, Debug)]
@@ -151,7 +153,7 @@ where
             let mut h = self.h.min(settings.max_step);
             h = landing(h, remaining, *t, settings.min_step)?;
             let hd = h * D;
-            if !self.newton.factor(hd) {
+            if !self.newton.factor(hd, sys.second_order()) {
                 if !self.newton.renew(sys, x, &mut fresh_jac) {
                     self.h = 0.25 * h;
                 }
@@ -177,8 +179,7 @@ where
             };
             let k3 = (&y3 - psi3) / hd;
             let est = (&k1 * (B[0] - BHAT[0]) + &k2 * (B[1] - BHAT[1]) + &k3 * (B[2] - BHAT[2])) * h;
-            let est = self.newton.solve(&est);
-            let err = self.newton.norm(&est, x, &y3, rtol);
+            let err = self.newton.filtered_error(&est, x, &y3, rtol, (0.9 / MAX_GROWTH).powi(3));
             if !err.is_finite() {
                 self.h = 0.25 * h;
                 if self.h < settings.min_step {
@@ -186,7 +187,7 @@ where
                 }
                 continue;
             }
-            let factor = if err == 0.0 { 5.0 } else { (0.9 / err.cbrt()).clamp(0.2, 5.0) };
+            let factor = if err == 0.0 { MAX_GROWTH } else { (0.9 / err.cbrt()).clamp(0.2, MAX_GROWTH) };
             if err > 1.0 {
                 self.newton.stats.rejected += 1;
                 self.h = h * factor.min(0.9);

@@ -35,6 +35,7 @@ use crate::contact::search::{wheelset_minima, Pose, WheelPoints};
 use crate::creep::{CreepForce, Creepage, KalkerCoefficients};
 use crate::dynamics::wheelset::{ContactModel, CreepModel, PointLoad, ProfileContact, WheelForces, MIN_ROLLING_SPEED};
 use crate::multibody::body::{Coords, Mat6, Motion, Wrench, PITCH, ROLL, S, Y, YAW, Z};
+use crate::solver::SmallLu;
 use crate::track::irregularity::Irregularities;
 use nalgebra::{Matrix3, SMatrix, SVector, Vector3};
 use std::sync::Arc;
@@ -438,12 +439,12 @@ impl WheelRail {
             a[(i, 5)] = -wr[r];
             b0[i] = forces[r] - mass[(r, Z)] * c.z_bias - mass[(r, ROLL)] * c.roll_bias;
         }
-        let lu = a.lu();
-        let base = lu.solve(&b0)?;
+        let lu = SmallLu::new(a)?;
+        let base = lu.solve(&b0);
         let rows = |g: Coords| SVector::<f64, 6>::from_fn(|i, _| if ROWS[i] == S && !free_s { 0.0 } else { g[ROWS[i]] });
         let mut sol = base;
         let out = self.fixed_point(c, &mut p, [base[4], base[5]], |w| {
-            sol = base + lu.solve(&(rows(m.generalized(&w[0])) + rows(m.generalized(&w[1]))))?;
+            sol = base + lu.solve(&(rows(m.generalized(&w[0])) + rows(m.generalized(&w[1]))));
             Some([sol[4], sol[5]])
         })?;
         let mut qdd = Coords::zeros();
