@@ -32,6 +32,8 @@ use railfmu_fmi::state::{StateReader, StateWriter};
 
 /// Largest ratio of consecutive steps (zero stability needs ω < 1 + √2).
 const MAX_RATIO: f64 = 2.0;
+/// The Newton contraction rate up to which a step counts as smooth for the predictor.
+const SMOOTH_RATE: f64 = 0.1;
 
 /// Integrator memory over a state of dimension `Dm`; part of the FMU state
 /// ([`Self::write`]), so that a restored run continues bit-identically.
@@ -153,6 +155,7 @@ where
             return Err(StepFailure::NotFinite { t: *t });
         }
         let mut fresh_jac = false;
+        let mut smooth = true;
         if !self.newton.jac_valid {
             self.newton.update_jacobian(sys, x);
             fresh_jac = true;
@@ -187,9 +190,20 @@ where
                 }
                 continue;
             }
-            let guess = &*x + &f0 * h;
+            // The predictor: the quadratic through the previous point with the current
+            // point and slope (third-order accurate) while the solution is smooth (the
+            // last step's Newton contracted fast), else the tangent: across a contact
+            // jump the history's curvature would throw the guess off.
+            let guess = match &self.previous {
+                Some((xp, hp)) if smooth => {
+                    let a = (xp - &*x + &f0 * *hp) / (hp * hp);
+                    &*x + &f0 * h + a * (h * h)
+                }
+                _ => &*x + &f0 * h,
+            };
             let Some((y, rate)) = self.newton.iterate(sys, &psi, guess, beta, x, rtol) else {
                 self.newton.stats.rejected += 1;
+                smooth = false;
                 // Newton failed: refresh the Jacobian first, then shrink the step.
                 if !self.newton.renew(sys, x, &mut fresh_jac) {
                     self.h = 0.25 * h;
@@ -213,8 +227,10 @@ where
             if err > 1.0 {
                 self.newton.stats.rejected += 1;
                 self.h = h * factor.min(0.9);
+                smooth = false;
                 continue;
             }
+            smooth = rate <= SMOOTH_RATE;
             check(&y).map_err(|reason| StepFailure::Invalid { t: *t + h, reason })?;
             self.newton.stats.steps += 1;
             self.previous = Some((std::mem::replace(x, y), h));

@@ -18,6 +18,8 @@ const FD_SCALE: f64 = 100.0;
 /// Newton stops when the estimated remaining error θ/(1−θ)·‖Δ‖ is below this
 /// fraction of the tolerance (Hairer & Wanner §IV.8, κ).
 const KAPPA: f64 = 0.03;
+/// Corrections below this fraction of the tolerance measure no contraction rate.
+const NOISE_FLOOR: f64 = 0.1;
 
 /// What an integrator has done since it was made or restored.
 #[derive(Clone, Copy, Debug, Default, PartialEq)]
@@ -260,8 +262,12 @@ where
             // Converged when the remaining error, estimated from the contraction rate,
             // is a small fraction of the tolerance.
             if n < 1e-3 || rate / (1.0 - rate) * n < KAPPA {
-                // Only a measured rate may ask for a new Jacobian.
-                return Some((y, if it > 0 { rate } else { 0.0 }));
+                // Only a measured rate may ask for a new Jacobian, and only one measured
+                // on corrections above the model's own noise (an iterative contact
+                // search converged to a fraction of the tolerance): the ratio of two
+                // corrections far inside the tolerance says nothing of the Jacobian.
+                let measured = it > 0 && prev > NOISE_FLOOR;
+                return Some((y, if measured { rate } else { 0.0 }));
             }
             prev = n;
         }
