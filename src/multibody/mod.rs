@@ -12,6 +12,7 @@ pub mod joint;
 pub mod modes;
 pub mod report;
 pub mod setup;
+pub mod single_wheelset;
 pub mod statics;
 pub mod vehicle;
 

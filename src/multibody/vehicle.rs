@@ -23,13 +23,15 @@ const MIN_RESISTANCE_SPEED: f64 = 0.1;
 
 /// The coordinates of every body: the arc length free or prescribed, z and roll of a
 /// wheelset on constraint contact dependent, every other one free; and their number.
-fn layout(contact_of: &[Option<usize>], wheelsets: &[WheelRail], free_longitudinal: bool) -> (Vec<[Coordinate; 6]>, usize) {
+/// A guided body's arc length is always prescribed and its other coordinates held.
+fn layout(contact_of: &[Option<usize>], wheelsets: &[WheelRail], free_longitudinal: bool, guided: &[bool]) -> (Vec<[Coordinate; 6]>, usize) {
     let constrained: Vec<bool> = contact_of.iter().map(|c| c.is_some_and(|k| !wheelsets[k].is_elastic())).collect();
     let mut n_free = 0;
     let coordinates = (0..constrained.len())
         .map(|b| {
             std::array::from_fn(|i| match i {
-                S if !free_longitudinal => Coordinate::Prescribed,
+                S if !free_longitudinal || guided[b] => Coordinate::Prescribed,
+                _ if guided[b] => Coordinate::Guided,
                 Z | ROLL if constrained[b] => Coordinate::Dependent,
                 _ => {
                     n_free += 1;
@@ -50,6 +52,18 @@ pub enum Coordinate {
     Prescribed,
     /// Fixed by the wheel/rail contact constraints.
     Dependent,
+    /// Held at the nominal configuration: a body guided along the track centreline
+    /// (the frame over the single wheelset), zero with its rate and acceleration.
+    Guided,
+}
+
+/// A guided body whose weight and inertial force reach another body's centre of
+/// gravity quasi-statically, as through a stiff suspension: m (g − a) on `to`, with
+/// a the acceleration of the guided body's centre of gravity following the track.
+#[derive(Clone, Copy, Debug)]
+pub struct Carried {
+    pub body: usize,
+    pub to: usize,
 }
 
 /// Where a vertical force acts on a body (the pantograph on the roof).
@@ -106,7 +120,11 @@ pub struct Vehicle {
     /// prescribed stations hold their bodies instead: at rest on tangent track, where
     /// the preloads are found, the same).
     pub joints: Vec<super::joint::Joint>,
+    /// Guided bodies whose loads reach another body quasi-statically.
+    pub carried: Vec<Carried>,
     free_longitudinal: bool,
+    /// Bodies guided along the track (see [`Coordinate::Guided`]).
+    guided: Vec<bool>,
     coordinates: Vec<[Coordinate; 6]>,
     /// The contact of each body, if it is a wheelset.
     contact_of: Vec<Option<usize>>,
@@ -150,7 +168,8 @@ impl Vehicle {
             }
             *slot = Some(k);
         }
-        let (coordinates, n_free) = layout(&contact_of, &wheelsets, false);
+        let guided = vec![false; bodies.len()];
+        let (coordinates, n_free) = layout(&contact_of, &wheelsets, false, &guided);
         let cursors = RefCell::new(vec![TrackCursor::default(); bodies.len()]);
         Ok(Vehicle {
             name,
@@ -164,7 +183,9 @@ impl Vehicle {
             resistance: None,
             motors: vec![],
             joints: vec![],
+            carried: vec![],
             free_longitudinal: false,
+            guided,
             coordinates,
             contact_of,
             n_free,
@@ -186,7 +207,14 @@ impl Vehicle {
     /// state to carry over (a restored state is already in it).
     pub fn lay_out(&mut self, free: bool) {
         self.free_longitudinal = free;
-        (self.coordinates, self.n_free) = layout(&self.contact_of, &self.wheelsets, free);
+        (self.coordinates, self.n_free) = layout(&self.contact_of, &self.wheelsets, free, &self.guided);
+    }
+
+    /// Guides body b along the track centreline at the station (no degrees of
+    /// freedom of its own); the state is laid out anew.
+    pub fn guide(&mut self, b: usize) {
+        self.guided[b] = true;
+        self.lay_out(self.free_longitudinal);
     }
 
     pub fn free_longitudinal(&self) -> bool {
@@ -203,7 +231,7 @@ impl Vehicle {
                 match *c {
                     Coordinate::Free(k) => (q[b][i], qd[b][i]) = (x[k], x[n + k]),
                     Coordinate::Prescribed => (q[b][i], qd[b][i]) = (x[2 * n] + body.x, speed),
-                    Coordinate::Dependent => {}
+                    Coordinate::Dependent | Coordinate::Guided => {}
                 }
             }
         }
@@ -310,7 +338,7 @@ impl Vehicle {
                         q[b][i] = station + body.x;
                         qd[b][i] = inputs.speed;
                     }
-                    Coordinate::Dependent => {}
+                    Coordinate::Dependent | Coordinate::Guided => {}
                 }
             }
             if let Some(k) = self.contact_of[b].filter(|&k| !self.wheelsets[k].is_elastic()) {
@@ -392,6 +420,11 @@ impl Vehicle {
         if let Some(b) = self.bodies.iter().position(|b| b.role == Role::Carbody) {
             let tangent = motions[b].frame.rotation.column(0).into_owned();
             wrenches[b].force += tangent * inputs.couplers;
+        }
+        for c in &self.carried {
+            let (body, m) = (&self.bodies[c.body], &motions[c.body]);
+            let acceleration = m.frame.rotation * m.acc_bias;
+            wrenches[c.to].force += (Vector3::new(0.0, 0.0, -self.gravity) - acceleration) * body.mass;
         }
         for (k, w) in self.wheelsets.iter().enumerate() {
             let torque = inputs.torques.get(k).copied().unwrap_or(0.0);

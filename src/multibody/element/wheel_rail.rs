@@ -468,6 +468,12 @@ impl WheelRail {
         self.approach
     }
 
+    /// The vertical displacement of the contact geometry (the search's pose z) at
+    /// which the wheelset's own z is zero: the nominal configuration [m].
+    pub fn nominal_pose_z(&self) -> f64 {
+        self.z_centred
+    }
+
     /// The pose of the wheelset relative to its rails for the contact search.
     fn pose(&self, q: &Coords, rails: &[f64; 3]) -> Pose {
         Pose { y: q[Y] - rails[0], z: q[Z] + self.z_centred - rails[1], roll: q[ROLL] - rails[2], yaw: q[YAW] }
