@@ -190,11 +190,11 @@ mod tests {
         }
     }
 
-    fn profiles(formulation: &str) -> ContactModel {
+    /// S1002 on UIC60 1:40: the contact table over ±9 mm.
+    fn profiles() -> std::sync::Arc<ProfileContact> {
         let wheel = crate::profile::builtin("S1002").unwrap();
         let rail = crate::profile::builtin("UIC60").unwrap();
-        let pc = ProfileContact::build(wheel, &rail, Setup::default(), 0.012, STEEL).unwrap();
-        ContactModel::for_profiles(formulation, pc).unwrap()
+        std::sync::Arc::new(ProfileContact::build(wheel, &rail, Setup::default(), 0.009, STEEL).unwrap())
     }
 
     /// A reproducible pseudo-random number in [−1, 1).
@@ -264,12 +264,15 @@ mod tests {
         let w = 91_307.0 + 1813.0 * 9.81;
         let polach = CreepModel::new(Law::parse("polach").unwrap(), STEEL.shear_modulus(), 0.28, None);
         let linear = CreepModel::new(Law::Linear, STEEL.shear_modulus(), 0.28, None);
+        let pc = profiles();
         let cases = [
             ("conical, tangent", conical(tangent()), 5e-3),
             ("conical, curve without cant", conical(Track::Uniform(TrackLocal::uniform(1.0 / 600.0, 0.0, 1.5))), 5e-3),
             ("conical, cant without curve", conical(Track::Uniform(TrackLocal::uniform(0.0, 0.12, 1.5))), 5e-3),
-            ("S1002/UIC60 CCF, Polach", params(profiles("CCF"), polach, tangent()), 7e-3),
-            ("S1002/UIC60 ECF", params(profiles("ECF"), linear, tangent()), 5e-3),
+            ("S1002/UIC60 CCF, Polach", params(ContactModel::Table(pc.clone()), polach, tangent()), 7e-3),
+            // The online search (the ECF table's points are the search's, and its
+            // build would dominate the test's time).
+            ("S1002/UIC60 ECF", params(ContactModel::Elastic(pc), linear, tangent()), 5e-3),
         ];
         for (name, p, range) in cases {
             let elastic = is_elastic(&p);
