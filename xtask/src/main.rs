@@ -7,7 +7,8 @@
 //!   Manchester vehicle in a curve, hunting and its nonlinear critical speed, and the
 //!   critical-speed study of the Wheelset on S1002/UIC60 (python -m railfmu study)
 //! - `test`: `cargo fmt --check`, `cargo clippy -D warnings`, cargo tests, FMU build,
-//!   and the pytest suite through fmpy
+//!   valgrind (installed where missing, as root with apt), and the pytest suite through
+//!   fmpy, the reliability harness (tests/harness) among it
 //! - `bench`: build the FMUs and run the benchmarks (FMU stepping, track preprocessing,
 //!   ..., the study tool's scaling over Dask workers and its overhead per run)
 
@@ -96,6 +97,25 @@ fn lint_tools() -> Result<(), String> {
     run(Command::new("rustup").args(["component", "add", "rustfmt", "clippy"]))
 }
 
+/// valgrind for the reliability harness (tests/python/test_harness.py): installed with
+/// apt-get where it is missing and this runs as root with apt; elsewhere, or where the
+/// install fails, the harness skips its memory checks with a message.
+fn valgrind() -> Result<(), String> {
+    let present = |cmd: &str, arg: &str| Command::new(cmd).arg(arg).output().is_ok_and(|o| o.status.success());
+    if present("valgrind", "--version") {
+        return Ok(());
+    }
+    let root = Command::new("id").arg("-u").output().is_ok_and(|o| String::from_utf8_lossy(&o.stdout).trim() == "0");
+    if !root || !present("apt-get", "--version") {
+        eprintln!("xtask: valgrind is missing and cannot be installed here (needs root and apt-get): the harness skips its memory checks");
+        return Ok(());
+    }
+    if let Err(e) = run(Command::new("apt-get").args(["install", "-y", "valgrind"])) {
+        eprintln!("xtask: {e}: the harness skips its memory checks");
+    }
+    Ok(())
+}
+
 fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
     let result = match args.first().map(String::as_str) {
@@ -128,6 +148,7 @@ fn main() -> ExitCode {
             .and_then(|_| run(cargo().args(["clippy", "--workspace", "--all-targets", "--", "-D", "warnings"])))
             .and_then(|_| run(cargo().args(["test", "--workspace"])))
             .and_then(|_| fmu())
+            .and_then(|_| valgrind())
             .and_then(|_| venv())
             .and_then(|py| run(Command::new(py).args(["-m", "pytest", "tests/python", "-q"]).args(&args[1..]).env("RAILFMU_FMU_DIR", target().join("fmu")))),
         Some("bench") => fmu()
