@@ -41,7 +41,7 @@ ENCUMBRANCE = 1.2
 K_DROPPER = 1.0e5
 K_STEADY_ARM = 300.0
 K_MESSENGER_SUPPORT = 5.0e4
-G = 9.81
+G = 9.80665  # standard gravity (CGPM 1901), as the engine
 # Mesh and step: the FMU's defaults (converged: halving both changes the contact
 # force's standard deviation by 0.2 %); --element and --step change them for both.
 ELEMENT = 1.0

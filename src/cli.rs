@@ -229,10 +229,11 @@ pub fn dr_function(pair: &WheelRailPair, half: f64, step: f64) -> Result<DrFunct
 /// With `--elasticity` the CSV is instead the elasticity curve of one span (static
 /// uplift per 100 N at 0.5 m intervals), with its range and non-uniformity factor.
 pub fn catenary(args: &[String]) -> Result<String, String> {
-    use crate::catenary::design::{CatenaryDesign, Preset, GRAVITY};
+    use crate::catenary::design::{CatenaryDesign, Preset};
     use crate::catenary::dynamics::{Catenary, Options};
     use crate::catenary::elasticity;
     use crate::catenary::mesh::{dof, Z};
+    use crate::constants::GRAVITY;
     // The line file: the first argument that is neither a flag nor a flag's value.
     let flags_with_value = ["--preset", "--presag", "--element-length", "--spans", "--span"];
     let file = args.iter().enumerate().find(|(i, a)| !a.starts_with("--") && (*i == 0 || !flags_with_value.contains(&args[i - 1].as_str()))).map(|(_, a)| a);

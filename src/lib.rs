@@ -1,6 +1,6 @@
 //! railfmu: railroad vehicle system dynamics, exported as FMI 2.0 co-simulation FMUs.
 //!
-//! One folder per concern: `math` (special functions), `geometry` (curves, surfaces,
+//! One folder per concern: `constants` (physical constants), `math` (special functions), `geometry` (curves, surfaces,
 //! splines), `profile` (wheel and rail profiles), `contact` (wheel/rail contact
 //! geometry, contact tables and normal contact), `creep` (creep-force laws), `solver`
 //! (time integration), `track` (track layout and preprocessor), `dynamics` (equations
@@ -10,6 +10,7 @@
 
 pub mod catenary;
 pub mod cli;
+pub mod constants;
 pub mod contact;
 pub mod creep;
 pub mod dynamics;

@@ -23,10 +23,10 @@ fn droppers_of_the_2002_line_carry_the_wire_between_them() {
     let rows = span_rows(&out, 5.0);
     assert_eq!(rows.len(), 9);
     // A dropper between droppers 6.5 m to either side carries 6.5 m of contact wire,
-    // 1.35 kg/m · 9.81 m/s² · 6.5 m = 86.08 N (the wire's bending, EI 195 N·m², moves a
+    // 1.35 kg/m · 9.80665 m/s² · 6.5 m = 86.05 N (the wire's bending, EI 195 N·m², moves a
     // little load between neighbours: 0.2 %); the second and eighth, between a 5.5 m
     // and a 6.5 m interval, carry 6.0 m.
-    let w = 1.35 * 9.81;
+    let w = 1.35 * railfmu::constants::GRAVITY;
     for r in &rows[2..7] {
         assert!((r[3] - 6.5 * w).abs() < 0.002 * 6.5 * w, "{r:?}");
     }
@@ -37,8 +37,12 @@ fn droppers_of_the_2002_line_carry_the_wire_between_them() {
     for k in 0..9 {
         assert!((rows[k][3] - rows[8 - k][3]).abs() < 0.01, "dropper {k}");
         assert!((rows[k][4] - 5.3).abs() < 1e-6);
-        // Unstretched length = the wires' distance less the stretch F/k (k = 100 kN/m).
-        assert!((rows[k][2] - (rows[k][5] - rows[k][4] - rows[k][3] / 1e5)).abs() < 1e-5, "{:?}", rows[k]);
+        // Unstretched length = the wires' distance less the stretch F/k (k = 100 kN/m, a
+        // stretch of about 0.86 mm). The height difference stands for the distance to
+        // 11 µm, more than the printed digits' 1.5 µm: the dropper's end nodes are also
+        // 2 to 4 mm apart along the track (the wires' axial displacements differ), which
+        // adds dx²/2dz (0 mid-span). 20 µm is 2 % of the stretch.
+        assert!((rows[k][2] - (rows[k][5] - rows[k][4] - rows[k][3] / 1e5)).abs() < 2e-5, "{:?}", rows[k]);
     }
 }
 

@@ -22,7 +22,7 @@ fn section<'a>(out: &'a str, first: &str) -> Vec<Vec<&'a str>> {
 fn manchester_vehicle_report() {
     let (ok, out, err) = run(&["vehicle", &vehicle("manchester.json"), "--speed", "30"]);
     assert!(ok, "{err}");
-    let g = railfmu::track::curving::GRAVITY;
+    let g = railfmu::constants::GRAVITY;
     let q0 = (32000.0 + 2.0 * 2615.0 + 4.0 * 1813.0) * g / 8.0;
     let wheels = section(&out, "wheelset,side,Q_N");
     assert_eq!(wheels.len(), 8);

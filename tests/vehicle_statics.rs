@@ -7,7 +7,7 @@ use railfmu::multibody::setup::{build, Options};
 use railfmu::multibody::statics::at_rest;
 use std::path::Path;
 
-const G: f64 = railfmu::track::curving::GRAVITY;
+const G: f64 = railfmu::constants::GRAVITY;
 
 fn manchester() -> railfmu::multibody::Vehicle {
     let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("src/models/resources/RailVehicle/vehicles/manchester.json");

@@ -33,9 +33,6 @@
 use std::fmt;
 use std::ops::Range;
 
-/// Standard gravity [m/s²] (the one that public catenary codes use).
-pub const GRAVITY: f64 = 9.81;
-
 /// One wire (contact wire or messenger wire).
 #[derive(Clone, Debug, PartialEq)]
 pub struct Wire {

@@ -28,8 +28,9 @@
 //! dewirement), a lateral, not a vertical, question.
 
 use super::ancf::{self, Element, ElementVector, Section};
-use super::design::{CatenaryDesign, GRAVITY};
+use super::design::CatenaryDesign;
 use super::sparse::Assembly;
+use crate::constants::GRAVITY;
 
 /// Position components (the vertical plane along the track).
 pub const D: usize = 2;

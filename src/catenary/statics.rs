@@ -300,10 +300,9 @@ mod tests {
         // cancels the kink and has died out mid-way between droppers; with the height
         // held at the dropper, the string part passes Δs/(2μ) above it.
         let t = design.contact_wire.tension;
-        let w = design.contact_wire.mass_per_length * crate::catenary::design::GRAVITY;
+        let w = design.contact_wire.mass_per_length * crate::constants::GRAVITY;
         let mu = (t / design.contact_wire.ei).sqrt();
-        let clamp_weight =
-            |i: usize| mesh.lumped.iter().filter(|(n, _)| *n == mesh.droppers[i].contact).map(|l| l.1).sum::<f64>() * crate::catenary::design::GRAVITY;
+        let clamp_weight = |i: usize| mesh.lumped.iter().filter(|(n, _)| *n == mesh.droppers[i].contact).map(|l| l.1).sum::<f64>() * crate::constants::GRAVITY;
         let lift = |i: usize| (st.dropper_forces[i] - clamp_weight(i)) / t / (2.0 * mu);
         let span_of = |x: f64| design.span_at(x).map(|(i, _)| i);
         let mut worst_between = 0.0f64;

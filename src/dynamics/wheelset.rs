@@ -818,7 +818,7 @@ mod tests {
             track: Track::Uniform(TrackLocal::uniform(0.0, 0.0, 1.5)),
             irregularities: None,
             rail_distance: 1.5,
-            gravity: 9.81,
+            gravity: crate::constants::GRAVITY,
         }
     }
 

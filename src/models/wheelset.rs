@@ -21,7 +21,8 @@ use std::cell::Cell;
 use std::path::Path;
 use std::sync::Arc;
 
-use crate::track::curving::{self, GRAVITY};
+use crate::constants::GRAVITY;
+use crate::track::curving;
 /// The most internal steps of solver.max_step one fmi2DoStep takes (about 2 s of
 /// computing on tangent track).
 const MAX_STEPS_PER_CALL: f64 = 1e6;

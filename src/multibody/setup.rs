@@ -50,7 +50,7 @@ impl Default for Options {
             track: Track::Uniform(TrackLocal::uniform(0.0, 0.0, 1.5)),
             irregularities: None,
             rail_distance: 1.5,
-            gravity: crate::track::curving::GRAVITY,
+            gravity: crate::constants::GRAVITY,
         }
     }
 }

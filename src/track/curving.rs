@@ -5,8 +5,7 @@
 //! curve, so a train above the balance speed has a positive cant deficiency and a
 //! positive uncompensated acceleration on curves of either hand.
 
-/// Standard gravity [m/s²].
-pub const GRAVITY: f64 = 9.80665;
+use crate::constants::GRAVITY;
 
 /// The side the curve turns to: +1 left, −1 right; on tangent track the side the
 /// superelevation would balance (+1 for none).

@@ -48,7 +48,7 @@ CW = dict(mass_per_length=1.35, tension=20_000.0, EA=1.5e7, EI=195.0)
 MW = dict(mass_per_length=1.07, tension=16_000.0, EA=1.2e7, EI=131.7)
 HEIGHT, ENCUMBRANCE = 5.3, 1.2
 K_DROPPER, K_STEADY_ARM, K_MESSENGER_SUPPORT = 1.0e5, 300.0, 5.0e4
-ELEMENT, STEP, G = 1.0, 2e-3, 9.81
+ELEMENT, STEP, G = 1.0, 2e-3, 9.80665  # standard gravity, as the engine
 SPEED, FORCE = 250 / 3.6, 120.0
 HEAD_MASS = 0.01
 CENTRAL = (2 * SPAN, 3 * SPAN)  # the central span, 120 m to 180 m

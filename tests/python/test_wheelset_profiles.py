@@ -113,7 +113,7 @@ def test_elastic_contact_carries_the_load_and_matches_the_constraint_contact():
     # The wheel bounces on its contact stiffness at first (about 180 Hz, lightly
     # damped): compare the means over the last 50 ms.
     mean = lambda r, k: float(np.mean(r[k][-50:]))
-    w = 0.5 * (91_307.0 + 1813.0 * 9.81)
+    w = 0.5 * (91_307.0 + 1813.0 * 9.80665)
     assert mean(ecf, "wheelset[1].left.Q") == pytest.approx(w, rel=0.01)
     assert mean(ecf, "wheelset[1].left.N") == pytest.approx(mean(ccf, "wheelset[1].left.N"), rel=0.01)
     # Hertz's approach at the same load: ECF evaluates the curvatures at the deepest
