@@ -65,13 +65,6 @@ pub fn shape_dx(l: f64, xi: f64) -> [f64; 4] {
     [(6.0 * x2 - 6.0 * xi) / l, 1.0 - 4.0 * xi + 3.0 * x2, (6.0 * xi - 6.0 * x2) / l, 3.0 * x2 - 2.0 * xi]
 }
 
-/// Second derivatives of the shape functions with respect to x.
-#[inline]
-pub fn shape_dxx(l: f64, xi: f64) -> [f64; 4] {
-    let l2 = l * l;
-    [(12.0 * xi - 6.0) / l2, (6.0 * xi - 4.0) / l, (6.0 - 12.0 * xi) / l2, (6.0 * xi - 2.0) / l]
-}
-
 /// Interpolates the field `Σ_k s_k q_k` (or a derivative, with `shape_dx` etc.).
 #[inline]
 pub fn interpolate<const D: usize>(s: &[f64; 4], q: &ElementVector<D>) -> [f64; D] {

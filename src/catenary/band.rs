@@ -173,11 +173,6 @@ impl BandCholesky {
         self.n
     }
 
-    /// Stored entries of the factor (both copies).
-    pub fn factor_len(&self) -> usize {
-        self.lower.len() + self.upper.len()
-    }
-
     /// The response `A⁻¹b` to the load `b` on a few coordinates, as a [`Local`].
     pub fn solve_local(&self, load: &[(usize, f64)]) -> Local {
         let mut x = vec![0.0; self.n];

@@ -553,14 +553,6 @@ impl Preset {
             Preset::En50318_2018Simple => [LINE_2018_SIMPLE, PANTOGRAPH_2018],
         }
     }
-
-    /// The speeds [m/s] at which the standard runs the reference model.
-    pub fn reference_speeds(self) -> [f64; 2] {
-        match self {
-            Preset::En50318_2002 => [250.0 / 3.6, 300.0 / 3.6],
-            Preset::En50318_2018Simple => [275.0 / 3.6, 320.0 / 3.6],
-        }
-    }
 }
 
 /// The shipped line and pantograph files: (name in the FMU's `resources/`, text).

@@ -398,11 +398,6 @@ impl Catenary {
         &self.statics.dropper_forces
     }
 
-    /// Unstretched dropper lengths found by the form finding [m].
-    pub fn dropper_lengths(&self) -> Vec<f64> {
-        self.mesh.droppers.iter().map(|d| d.length).collect()
-    }
-
     pub fn time(&self) -> f64 {
         self.t
     }
@@ -439,11 +434,6 @@ impl Catenary {
         self.wire_height(self.motion.q(), x)
     }
 
-    /// Contact-wire vertical velocity at `x` now [m/s].
-    pub fn contact_wire_velocity(&self, x: f64) -> Result<f64, CatenaryError> {
-        Ok(dot4(&self.contact_vector(x)?, self.motion.v()))
-    }
-
     /// Uplift of the contact wire at `x` from its static position [m].
     pub fn uplift_at(&self, x: f64) -> Result<f64, CatenaryError> {
         let n = self.contact_vector(x)?;
@@ -461,14 +451,6 @@ impl Catenary {
     /// Current dropper tensions [N] (0: slack).
     pub fn dropper_forces(&self) -> Vec<f64> {
         (0..self.mesh.droppers.len()).map(|i| self.mesh.dropper_tension(i, self.motion.q())).collect()
-    }
-
-    /// Vertical compliance of the contact wire at `x` over one step, dw/dF [m/N]
-    /// (the wire's part of the contact's series compliance).
-    pub fn step_compliance(&mut self, x: f64) -> Result<f64, CatenaryError> {
-        let n = self.contact_vector(x)?;
-        let cols = self.contact_columns(&[n]);
-        Ok(self.dot_columns(&n, &cols[0]))
     }
 
     /// The cached columns `A₀⁻¹e_j` for the free coordinates of each contact vector of

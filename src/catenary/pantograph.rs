@@ -340,11 +340,6 @@ impl Pantograph {
         self.motion.q()[0]
     }
 
-    /// Head velocity [m/s].
-    pub fn head_velocity(&self) -> f64 {
-        self.motion.v()[0]
-    }
-
     /// Stage displacements from the static configuration [m], the head first.
     pub fn displacements(&self) -> &[f64] {
         self.motion.q()

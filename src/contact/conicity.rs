@@ -295,11 +295,6 @@ impl DrFunction {
         }
     }
 
-    /// The equivalent conicities for several amplitudes \[m\]; the first failure is returned.
-    pub fn equivalent_conicities(&self, amplitudes: &[f64], method: Method) -> Result<Vec<EquivalentConicity>, ConicityError> {
-        amplitudes.iter().map(|&a| self.equivalent_conicity(a, method)).collect()
-    }
-
     // ---- Klingel / Annex B ----------------------------------------------------------
 
     /// The oscillation centre y0 (minimum of F over the table, a zero of Δr) and the two

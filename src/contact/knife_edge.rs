@@ -61,11 +61,6 @@ impl ConicalKnifeEdge {
         }
     }
 
-    /// sin δ0 of the cone angle.
-    pub fn sin_cone_angle(&self) -> f64 {
-        self.sin_d0
-    }
-
     /// Contact at lateral displacement `y` of the wheelset relative to the rails
     /// (positive to the left). `None` when the roll would be undefined (|γy| ≥ e).
     pub fn evaluate(&self, y: f64) -> Option<WheelsetContact> {

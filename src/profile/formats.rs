@@ -571,21 +571,6 @@ impl Profile {
         s
     }
 
-    /// Writes the profile as a SIMPACK file (`.prw` for a wheel, `.prr` for a rail).
-    pub fn write_simpack(&self, path: impl AsRef<Path>) -> Result<(), ProfileError> {
-        write_text(path.as_ref(), &self.to_simpack())
-    }
-
-    /// Writes the profile as a MiniProf file (`.whl` for a wheel, `.ban` for a rail).
-    pub fn write_miniprof(&self, path: impl AsRef<Path>) -> Result<(), ProfileError> {
-        write_text(path.as_ref(), &self.to_miniprof())
-    }
-
-    /// Writes the profile as plain text (y z in mm, canonical).
-    pub fn write_plain(&self, path: impl AsRef<Path>) -> Result<(), ProfileError> {
-        write_text(path.as_ref(), &self.to_plain())
-    }
-
     /// Writes the profile in the format of the path's extension, which must suit the
     /// profile's kind.
     pub fn write(&self, path: impl AsRef<Path>) -> Result<(), ProfileError> {
