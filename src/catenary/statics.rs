@@ -285,12 +285,11 @@ mod tests {
         let st = form_find(&mut mesh, &layout, design).unwrap();
         let q = &st.q;
         let cw = layout.contact;
-        // Design heights at the droppers within 1 mm (in fact to the solver's tolerance).
+        // Design heights at the droppers to the solver's tolerance.
         let mut worst = 0.0f64;
         for (d, &h) in mesh.droppers.iter().zip(&layout.dropper_heights) {
             worst = worst.max((height(&mesh, q, cw, d.x) - h).abs());
         }
-        assert!(worst < 1e-3, "worst height error at the droppers {worst} m");
         assert!(worst < 1e-6, "worst height error at the droppers {worst} m");
         // Between droppers the wire hangs as a string under its own weight: the line
         // through the dropper points minus ρ g a b / (2T), a solution of the tensioned

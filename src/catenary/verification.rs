@@ -63,7 +63,6 @@ fn pulse_travels_at_the_wave_speed() {
     let c = (TENSION / CONTACT_WIRE.mass_per_length).sqrt();
     let err = speed / c - 1.0;
     eprintln!("wave speed {speed:.3} m/s vs √(T/ρA) = {c:.3} m/s: error {:.3} %", 100.0 * err);
-    assert!(err.abs() < 0.02, "wave speed {speed} vs {c}");
     assert!(err.abs() < 2e-3, "wave speed {speed} vs {c}");
 }
 

@@ -75,10 +75,10 @@ def test_load_parameter_changes_calculated_parameters(make_wheelset):
     w2 = make_wheelset("heavy").init({"wheelset.load": 2.0 * 91307.0, "wheelset.mass": 2.0 * 1813.0})
     c1, c2 = np.array(w1.get(calc)), np.array(w2.get(calc))
     assert np.all(np.isfinite(c1)) and np.all(c1 > 0), dict(zip(calc, c1))
-    # Hertz: contact ellipse semi-axes grow like N^(1/3); Kalker's coefficients like (ab)
-    assert c2[0] > c1[0] and c2[1] > c1[1]
-    assert c2[0] / c1[0] == pytest.approx(2 ** (1 / 3), rel=0.05)
-    assert c2[2] > c1[2] and c2[3] > c1[3] and c2[4] > c1[4]
+    # Hertz: at the same curvatures both semi-axes grow like N^(1/3) (a/b stays, so do
+    # Kalker's C_ij); f11 = f22 = G·ab·C and f23 = G·(ab)^(3/2)·C23 grow like N^(2/3) and N.
+    expected = [2 ** (1 / 3), 2 ** (1 / 3), 2 ** (2 / 3), 2 ** (2 / 3), 2.0]
+    assert c2 / c1 == pytest.approx(expected, rel=1e-9), dict(zip(calc, c2 / c1))
 
 
 def test_speed_input_sets_distance(make_wheelset):

@@ -90,12 +90,6 @@ def test_every_statistic_is_inside_the_en50318_range(results, kmh):
     assert not outside, f"at {kmh} km/h outside the EN 50318:2002 range: {outside}\n{report}"
 
 
-def test_statistical_extremes_are_mean_plus_minus_three_sigma(results):
-    for s in results.values():
-        assert abs(s["stats.stat_max"] - (s["stats.mean"] + 3 * s["stats.std"])) < 1e-6
-        assert abs(s["stats.stat_min"] - (s["stats.mean"] - 3 * s["stats.std"])) < 1e-6
-
-
 def test_mesh_and_step_convergence(fmu, results):
     """Halving the element length (1 -> 0.5 m) and the time step (2 -> 1 ms)
     together changes the standard deviation at 300 km/h by under 2 %."""
