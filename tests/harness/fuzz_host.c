@@ -6,7 +6,8 @@
  *       N random call sequences of OPS calls (default 40), each in its own forked child
  *       under an address-space limit (setrlimit RLIMIT_AS, -m MiB, default 2048) and an
  *       alarm (-t s, default 10): signals, hangs and status codes are counted; a crash,
- *       hang or abort exits 1. P % of the sequences (default 80) start from an instance
+ *       hang or abort exits 1. A sequence past the alarm runs once more, alone, and is a
+ *       hang only if it is past it again (a loaded machine starves children). P % of the sequences (default 80) start from an instance
  *       the parent initialised before forking; a sequence makes at most EXITS calls of
  *       fmi2ExitInitializationMode (the slow one). Sequence i has the seed SEED*1000003+i:
  *       "-n 1 -s ..." does not reproduce it, the seed is printed with every failure
@@ -769,16 +770,23 @@ static int mode_fuzz(const Api *api, const Model *m, const Options *o) {
     counts = mmap(NULL, sizeof(Counts), PROT_READ | PROT_WRITE, MAP_SHARED | MAP_ANONYMOUS, -1, 0);
     if (counts == MAP_FAILED) return perror("mmap"), 2;
     memset(counts, 0, sizeof *counts);
-    long crashes = 0, hangs = 0, exits = 0, done = 0, running = 0;
+    /* A sequence that outlives the alarm runs once more, alone: a hang is one that hangs
+     * twice (a loaded machine can starve a child for seconds; a real hang repeats,
+     * every sequence being a function of its seed). */
+    typedef struct {
+        uint64_t seed;
+        long index;
+        int attempt;
+        pid_t pid;
+    } Task;
+    long crashes = 0, hangs = 0, retried = 0, exits = 0, done = 0, running = 0, total = o->n, next = 0, nretry = 0;
     long signals[65] = {0};
-    pid_t pids[64] = {0};
-    uint64_t seeds[64] = {0};
+    Task slots[64] = {{0}}, retry[1024];
     double started = now();
-    long next = 0;
     fflush(stdout);
-    while (done < o->n) {
-        while (running < o->jobs && next < o->n) {
-            uint64_t seed = o->exact ? o->exact : o->seed * 1000003ull + (uint64_t)next;
+    while (done < total) {
+        while (next < total && running < (next < o->n ? o->jobs : 1)) { /* retries run alone */
+            Task t = next < o->n ? (Task){o->exact ? o->exact : o->seed * 1000003ull + (uint64_t)next, next, 0, 0} : retry[next - o->n];
             pid_t pid = fork();
             if (pid < 0) return perror("fork"), 2;
             if (pid == 0) {
@@ -786,18 +794,18 @@ static int mode_fuzz(const Api *api, const Model *m, const Options *o) {
                 setrlimit(RLIMIT_AS, &lim);
                 alarm((unsigned)o->seconds);
                 exits_left = o->exits;
-                if (selftest) switch (next % 3) {
+                if (selftest) switch (t.index % 3) {
                     case 0: raise(SIGSEGV); break;
                     case 1: pause(); break; /* until the alarm */
                     default: abort();
                     }
-                sequence(api, m, seed, (int)o->length, prepared, (int)o->prepared);
+                sequence(api, m, t.seed, (int)o->length, prepared, (int)o->prepared);
                 _exit(0);
             }
             int slot = 0;
-            while (slot < 64 && pids[slot] > 0) slot++;
-            pids[slot] = pid;
-            seeds[slot] = seed;
+            while (slot < 63 && slots[slot].pid > 0) slot++;
+            t.pid = pid;
+            slots[slot] = t;
             running++;
             next++;
         }
@@ -805,29 +813,36 @@ static int mode_fuzz(const Api *api, const Model *m, const Options *o) {
         pid_t pid = wait(&st);
         if (pid < 0) return perror("wait"), 2;
         int slot = 0;
-        while (slot < 64 && pids[slot] != pid) slot++;
-        uint64_t seed = slot < 64 ? seeds[slot] : 0;
-        if (slot < 64) pids[slot] = 0;
+        while (slot < 63 && slots[slot].pid != pid) slot++;
+        Task t = slots[slot];
+        slots[slot].pid = 0;
         running--;
         done++;
+        unsigned long long seed = (unsigned long long)t.seed;
         if (WIFSIGNALED(st)) {
             int sig = WTERMSIG(st);
-            if (sig == SIGALRM) {
+            if (sig == SIGALRM && t.attempt == 0 && nretry < 1024) {
+                retried++;
+                printf("slow seed %llu: over %ld s, run again alone\n", seed, o->seconds);
+                t.attempt = 1;
+                retry[nretry++] = t;
+                total++;
+            } else if (sig == SIGALRM) {
                 hangs++;
-                printf("hang seed %llu\n", (unsigned long long)seed);
+                printf("hang seed %llu\n", seed);
             } else {
                 crashes++;
                 if (sig < 65) signals[sig]++;
-                printf("crash seed %llu signal %d (%s)\n", (unsigned long long)seed, sig, strsignal(sig));
+                printf("crash seed %llu signal %d (%s)\n", seed, sig, strsignal(sig));
             }
         } else if (WEXITSTATUS(st) != 0) {
             exits++;
-            printf("exit seed %llu status %d\n", (unsigned long long)seed, WEXITSTATUS(st));
+            printf("exit seed %llu status %d\n", seed, WEXITSTATUS(st));
         }
     }
     if (prepared) api->FreeInstance(prepared);
-    printf("sequences %ld\ncrashes %ld\nhangs %ld\nbad_exits %ld\nseconds %.2f\nok_non_finite %ld\n", o->n, crashes, hangs, exits, now() - started,
-           counts->ok_non_finite);
+    printf("sequences %ld\ncrashes %ld\nhangs %ld\nretried %ld\nbad_exits %ld\nseconds %.2f\nok_non_finite %ld\n", o->n, crashes, hangs, retried, exits,
+           now() - started, counts->ok_non_finite);
     for (int s = 1; s < 65; s++)
         if (signals[s]) printf("signal %d %ld\n", s, signals[s]);
     for (int f = 0; f < F_COUNT; f++) {

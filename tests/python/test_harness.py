@@ -67,10 +67,11 @@ def run(cmd: list[str], timeout: float) -> tuple[int, dict, str]:
 
 
 def test_the_harness_sees_crashes_hangs_and_aborts(host, fmus):
-    """Self-test: children that segfault, hang and abort are counted and fail the run."""
+    """Self-test: children that segfault, hang (twice: a slow one runs again) and abort
+    are counted and fail the run."""
     rc, r, out = run(fmus["Wheelset"].args(host, "fuzz") + ["-n", "3", "-t", "1", "-X"], timeout=30)
     assert rc == 1, out
-    assert (r["crashes"], r["hangs"]) == (2, 1), out
+    assert (r["crashes"], r["hangs"], r["retried"]) == (2, 1, 1), out
     assert len(r["events"]) == 3, out
 
 
