@@ -33,9 +33,6 @@
 use std::fmt;
 use std::ops::Range;
 
-/// Standard gravity [m/s²] (the one that public catenary codes use).
-pub const GRAVITY: f64 = 9.81;
-
 /// One wire (contact wire or messenger wire).
 #[derive(Clone, Debug, PartialEq)]
 pub struct Wire {
@@ -554,14 +551,6 @@ impl Preset {
         match self {
             Preset::En50318_2002 => [LINE_2002, PANTOGRAPH_2002],
             Preset::En50318_2018Simple => [LINE_2018_SIMPLE, PANTOGRAPH_2018],
-        }
-    }
-
-    /// The speeds [m/s] at which the standard runs the reference model.
-    pub fn reference_speeds(self) -> [f64; 2] {
-        match self {
-            Preset::En50318_2002 => [250.0 / 3.6, 300.0 / 3.6],
-            Preset::En50318_2018Simple => [275.0 / 3.6, 320.0 / 3.6],
         }
     }
 }

@@ -285,12 +285,11 @@ mod tests {
         let st = form_find(&mut mesh, &layout, design).unwrap();
         let q = &st.q;
         let cw = layout.contact;
-        // Design heights at the droppers within 1 mm (in fact to the solver's tolerance).
+        // Design heights at the droppers to the solver's tolerance.
         let mut worst = 0.0f64;
         for (d, &h) in mesh.droppers.iter().zip(&layout.dropper_heights) {
             worst = worst.max((height(&mesh, q, cw, d.x) - h).abs());
         }
-        assert!(worst < 1e-3, "worst height error at the droppers {worst} m");
         assert!(worst < 1e-6, "worst height error at the droppers {worst} m");
         // Between droppers the wire hangs as a string under its own weight: the line
         // through the dropper points minus ρ g a b / (2T), a solution of the tensioned
@@ -300,10 +299,9 @@ mod tests {
         // cancels the kink and has died out mid-way between droppers; with the height
         // held at the dropper, the string part passes Δs/(2μ) above it.
         let t = design.contact_wire.tension;
-        let w = design.contact_wire.mass_per_length * crate::catenary::design::GRAVITY;
+        let w = design.contact_wire.mass_per_length * crate::constants::GRAVITY;
         let mu = (t / design.contact_wire.ei).sqrt();
-        let clamp_weight =
-            |i: usize| mesh.lumped.iter().filter(|(n, _)| *n == mesh.droppers[i].contact).map(|l| l.1).sum::<f64>() * crate::catenary::design::GRAVITY;
+        let clamp_weight = |i: usize| mesh.lumped.iter().filter(|(n, _)| *n == mesh.droppers[i].contact).map(|l| l.1).sum::<f64>() * crate::constants::GRAVITY;
         let lift = |i: usize| (st.dropper_forces[i] - clamp_weight(i)) / t / (2.0 * mu);
         let span_of = |x: f64| design.span_at(x).map(|(i, _)| i);
         let mut worst_between = 0.0f64;
