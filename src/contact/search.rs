@@ -184,11 +184,15 @@ struct Placement {
     /// ∂A/∂φ.
     da: Matrix3<f64>,
     centre: Vector3<f64>,
-    /// sin ψ, cos ψ, sin φ, cos φ.
+    /// sin ψ, sin φ, cos φ.
     sy: f64,
-    cy: f64,
     sr: f64,
     cr: f64,
+    /// R = √(cos²ψ + sin²ψ sin²φ) and cos β = cos ψ/R, sin β = −sin ψ sin φ/R of the
+    /// locus equation ([`Locus::at`]), the same for every point of the pose.
+    r: f64,
+    cb: f64,
+    sb: f64,
 }
 
 impl Placement {
@@ -198,7 +202,10 @@ impl Placement {
         let a = Matrix3::new(cy, -sy * cr, sy * sr, sy, cy * cr, -cy * sr, 0.0, sr, cr);
         let da = Matrix3::new(0.0, sy * sr, sy * cr, 0.0, -cy * sr, -cy * cr, 0.0, cr, -sr);
         let centre = Vector3::new(0.0, pose.y, pair.reference_height() + pose.z);
-        Placement { a, da, centre, sy, cy, sr, cr }
+        // a and b of the locus equation.
+        let (la, lb) = (cy, -sy * sr);
+        let r = (la * la + lb * lb).sqrt();
+        Placement { a, da, centre, sy, sr, cr, r, cb: la / r, sb: lb / r }
     }
 }
 
@@ -222,11 +229,10 @@ impl Locus<'_> {
         let rho = self.side.radius - zw;
         let eta = self.s * (self.side.datum + yw);
         let p = self.at;
-        // a sin v + b cos v = c, solved as v = w − β with R sin(v + β) = c.
-        let (a, b, c) = (p.cy, -p.sy * p.sr, self.s * p.sy * p.cr * dzw);
-        let r = (a * a + b * b).sqrt();
-        let (cb, sb) = (a / r, b / r);
-        let sw = (c / r).clamp(-1.0, 1.0);
+        // a sin v + b cos v = c, a = cos ψ, b = −sin ψ sin φ, c = s sin ψ cos φ z_w′,
+        // solved as v = w − β with R sin(v + β) = c (R, β of the placement).
+        let (r, cb, sb) = (p.r, p.cb, p.sb);
+        let sw = (self.s * p.sy * p.cr * dzw / r).clamp(-1.0, 1.0);
         let cw = (1.0 - sw * sw).sqrt();
         let (sv, cv) = (sw * cb - cw * sb, cw * cb + sw * sb);
         let local = Vector3::new(rho * sv, eta, -rho * cv);

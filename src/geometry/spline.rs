@@ -88,7 +88,18 @@ pub struct CubicSpline {
     m: Vec<f64>,
     /// s = c₀ + c₁t + c₂t² + c₃t³ on interval i, t = x − xᵢ.
     coefficients: Vec<[f64; 4]>,
+    /// The interval holding x₀ + k·w for k = 0 … n − 1, w = (xₙ − x₀)/n with n the
+    /// number of intervals: the starting point of [`CubicSpline::interval`], a step or
+    /// two from the answer where the nodes are roughly evenly spaced (profiles are
+    /// sampled at equal arc length; a contact search jumps several nodes at a time).
+    buckets: Vec<u32>,
+    /// 1/w.
+    bucket_scale: f64,
 }
+
+/// Steps of the walk from a bucket's interval before [`CubicSpline::interval`] falls
+/// back on bisection (nodes clustered far more densely than on average).
+const MAX_WALK: usize = 8;
 
 impl CubicSpline {
     /// The natural interpolating spline (s″ = 0 at both ends).
@@ -155,7 +166,11 @@ impl CubicSpline {
                 [y[i], b, 0.5 * m[i], (m[i + 1] - m[i]) / (6.0 * h)]
             })
             .collect();
-        CubicSpline { x, y, m, coefficients }
+        let intervals = x.len() - 1;
+        let (x0, xn) = (x[0], x[intervals]);
+        let bucket_scale = intervals as f64 / (xn - x0);
+        let buckets = (0..intervals).map(|k| bisect(&x, x0 + k as f64 / bucket_scale) as u32).collect();
+        CubicSpline { x, y, m, coefficients, buckets, bucket_scale }
     }
 
     /// The nodes x₀ < … < xₙ.
@@ -178,11 +193,31 @@ impl CubicSpline {
         (self.x[0], self.x[self.x.len() - 1])
     }
 
-    /// Index i of the interval [xᵢ, xᵢ₊₁) holding x, by bisection (O(log n)); the end
-    /// intervals extend to ∓∞.
+    /// Index i of the interval [xᵢ, xᵢ₊₁) holding x; the end intervals extend to ∓∞.
+    /// From the interval of x's bucket (O(1) for evenly spaced nodes), walking to the
+    /// neighbour that holds x; by bisection (O(log n)) where the walk gets long. Either
+    /// way the same index as bisection (a NaN gives 0).
+    #[inline]
     pub fn interval(&self, x: f64) -> usize {
-        let n = self.x.len();
-        self.x[1..n - 1].partition_point(|&xi| xi <= x)
+        let last = self.x.len() - 2;
+        if !(x > self.x[0]) {
+            return 0;
+        }
+        if x >= self.x[last] {
+            return last;
+        }
+        let k = (((x - self.x[0]) * self.bucket_scale) as usize).min(last);
+        let mut i = self.buckets[k] as usize;
+        for _ in 0..MAX_WALK {
+            if x < self.x[i] {
+                i -= 1;
+            } else if x >= self.x[i + 1] {
+                i += 1;
+            } else {
+                return i;
+            }
+        }
+        bisect(&self.x, x)
     }
 
     /// Whether interval i holds x in the sense of [`CubicSpline::interval`].
@@ -203,20 +238,12 @@ impl CubicSpline {
         self.evaluate_on(self.interval(x), x)
     }
 
-    /// (s(x), s′(x), s″(x)), first trying the cursor's interval and its neighbours
-    /// (O(1) for sequential queries), else bisecting; the cursor then holds x's interval.
+    /// (s(x), s′(x), s″(x)), first trying the cursor's interval (repeated queries on one
+    /// interval, as a minimisation's last iterations), else [`CubicSpline::interval`];
+    /// the cursor then holds x's interval.
     pub fn evaluate_with(&self, cursor: &mut Cursor, x: f64) -> (f64, f64, f64) {
-        let last = self.x.len() - 2;
-        let hint = cursor.interval.min(last);
-        let i = if self.holds(hint, x) {
-            hint
-        } else if hint < last && self.holds(hint + 1, x) {
-            hint + 1
-        } else if hint > 0 && self.holds(hint - 1, x) {
-            hint - 1
-        } else {
-            self.interval(x)
-        };
+        let hint = cursor.interval.min(self.x.len() - 2);
+        let i = if self.holds(hint, x) { hint } else { self.interval(x) };
         cursor.interval = i;
         self.evaluate_on(i, x)
     }
@@ -232,6 +259,12 @@ impl CubicSpline {
     pub fn second_derivative(&self, x: f64) -> f64 {
         self.evaluate(x).2
     }
+}
+
+/// The interval of x among the nodes, by bisection (O(log n)): the i with xᵢ ≤ x < xᵢ₊₁,
+/// the end intervals extended to ∓∞.
+fn bisect(nodes: &[f64], x: f64) -> usize {
+    nodes[1..nodes.len() - 1].partition_point(|&xi| xi <= x)
 }
 
 /// At least two nodes, as many values, all finite, nodes strictly increasing.
@@ -377,6 +410,26 @@ mod tests {
         let short = CubicSpline::natural(&[0.0, 1.0, 2.0], &[0.0, 1.0, 0.0]).unwrap();
         let mut cursor = Cursor { interval: 25 };
         assert_eq!(short.evaluate_with(&mut cursor, 0.5), short.evaluate(0.5));
+    }
+
+    #[test]
+    fn bucketed_interval_agrees_with_bisection() {
+        // Evenly spaced nodes, uneven ones, and a dense cluster among sparse ones (the
+        // walk gives up there and bisects): every node, its neighbours one ulp away,
+        // points between, beyond both ends and NaN.
+        let mut clustered: Vec<f64> = (0..200).map(|k| 1.0 + 1e-4 * k as f64).collect();
+        clustered.extend([0.0, 0.5, 3.0, 7.0, 9.0]);
+        clustered.sort_by(f64::total_cmp);
+        for x in [uneven(0.0, 10.0, 40), (0..=50).map(|k| -2.0 + 0.1 * k as f64).collect(), clustered, vec![1.0, 3.0]] {
+            let y: Vec<f64> = x.iter().map(|x| x.sin()).collect();
+            let s = CubicSpline::natural(&x, &y).unwrap();
+            let mut queries: Vec<f64> = x.iter().flat_map(|&xi| [xi, xi.next_down(), xi.next_up()]).collect();
+            queries.extend((0..997).map(|k| -3.0 + 15.0 * k as f64 / 996.0));
+            queries.extend([f64::NEG_INFINITY, f64::INFINITY, f64::NAN]);
+            for &q in &queries {
+                assert_eq!(s.interval(q), bisect(&x, q), "at {q} of {} nodes", x.len());
+            }
+        }
     }
 
     #[test]
