@@ -7,7 +7,7 @@
 //! the FMU's, which changes the contact-force standard deviation by 0.2 % from 1 ms
 //! and 0.5 m); `RAILFMU_BENCH_REPEATS` runs (default 3) per configuration;
 //! every configuration is timed with linearised and exact (nonlinear) wires
-//! (`CATENARY_WIRES=linear` or `nonlinear` for one of them). `CATENARY_PRESAG=0.055`
+//! (`CATENARY_WIRES=linear` or `nonlinear` for one of them, `none` to time the FMU alone). `CATENARY_PRESAG=0.055`
 //! overrides the preset's pre-sag [m], `CATENARY_KMH=250,300` adds speeds before the
 //! timed one (the last).
 //!
@@ -183,6 +183,7 @@ fn main() {
     let modes: &[bool] = match std::env::var("CATENARY_WIRES").as_deref() {
         Ok("linear") => &[false],
         Ok("nonlinear") => &[true],
+        Ok("none") => &[],
         _ => &[false, true],
     };
     // Repeated runs: a shared machine's load varies, the median and the best say more

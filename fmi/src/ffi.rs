@@ -250,7 +250,7 @@ pub unsafe fn simple(c: Fmi2Component, call: Call) -> c_int {
         inst.check(call)?;
         match call {
             Call::EnterInitializationMode => inst.enter_initialization_mode()?,
-            Call::ExitInitializationMode => inst.exit_initialization_mode()?,
+            Call::ExitInitializationMode => return inst.exit_initialization_mode(),
             _ => inst.terminate()?,
         }
         Ok(Status::Ok)

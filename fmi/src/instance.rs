@@ -131,7 +131,8 @@ pub trait Component: Send {
     fn check(&mut self, call: Call) -> Result<(), Fail>;
     fn setup_experiment(&mut self, tolerance: Option<f64>, start: f64, stop: Option<f64>) -> Result<(), Fail>;
     fn enter_initialization_mode(&mut self) -> Result<(), Fail>;
-    fn exit_initialization_mode(&mut self) -> Result<(), Fail>;
+    /// `fmi2Warning` where the model has warnings (each logged).
+    fn exit_initialization_mode(&mut self) -> Result<Status, Fail>;
     fn terminate(&mut self) -> Result<(), Fail>;
     fn reset(&mut self) -> Result<(), Fail>;
     /// Hands the value of each reference to `out` (no allocation on this hot path).
@@ -346,14 +347,18 @@ impl<M: Model> Component for Instance<M> {
         Ok(())
     }
 
-    fn exit_initialization_mode(&mut self) -> Result<(), Fail> {
+    fn exit_initialization_mode(&mut self) -> Result<Status, Fail> {
         let c = &mut self.core;
         c.model.initialize(&c.ctx, &mut c.values).map_err(|e| err(format!("initialization failed: {e}")))?;
         c.model.update_outputs(&mut c.values);
         c.outputs_valid = true;
         c.state = S::StepComplete;
         self.logger.event(&format!("initialized at t = {}", c.time));
-        Ok(())
+        let warnings = c.model.warnings();
+        for w in &warnings {
+            self.logger.status(Status::Warning, &format!("fmi2ExitInitializationMode: {w}"));
+        }
+        Ok(if warnings.is_empty() { Status::Ok } else { Status::Warning })
     }
 
     fn terminate(&mut self) -> Result<(), Fail> {

@@ -1,5 +1,5 @@
 //! Logging through the host's `fmi2CallbackLogger`, filtered by the categories
-//! enabled with `fmi2SetDebugLogging`. Errors and fatal messages are always logged.
+//! enabled with `fmi2SetDebugLogging`. Warnings, errors and fatal messages are always logged.
 
 use crate::types::{CallbackLogger, Fmi2ComponentEnvironment, Status};
 use crate::xml::LOG_CATEGORIES;
@@ -33,7 +33,7 @@ impl Logger {
     /// `fmi2SetDebugLogging`: with no category named, all are switched; otherwise only
     /// the named ones, and debug logging stays on while any category is enabled.
     pub fn set_debug_logging(&mut self, on: bool, categories: &[String]) -> Result<(), String> {
-        // Errors stay on regardless of these switches (see `status`).
+        // Warnings and errors stay on regardless of these switches (see `status`).
         if categories.is_empty() {
             self.enabled = [on; LOG_CATEGORIES.len()];
         } else {
@@ -67,7 +67,10 @@ impl Logger {
             Status::Error => "logStatusError",
             Status::Fatal => "logStatusFatal",
         };
-        let always = matches!(status, Status::Error | Status::Fatal);
+        // A warning, an error or a fatal message says why a call did not return
+        // fmi2OK: the status alone would tell the user nothing. (A discard's reason
+        // is repeated by the calls that its state refuses.)
+        let always = matches!(status, Status::Warning | Status::Error | Status::Fatal);
         if always || self.category_enabled(category) {
             self.emit(status, category, message);
         }

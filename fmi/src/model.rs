@@ -98,6 +98,14 @@ pub trait Model: Clone + Send + 'static {
     /// requested and at `fmi2ExitInitializationMode`; it must be repeatable.
     fn initialize(&mut self, ctx: &Context, values: &mut Values) -> Result<(), String>;
 
+    /// What the user should know about the last [`Model::initialize`] although the
+    /// model runs (an experiment that outlasts the model's validity, for example):
+    /// `fmi2ExitInitializationMode` logs each message with status `fmi2Warning` and
+    /// returns `fmi2Warning`. None by default.
+    fn warnings(&self) -> Vec<String> {
+        Vec::new()
+    }
+
     /// Advances the model from `t` to `t + h` with the inputs held in `values`.
     fn do_step(&mut self, ctx: &Context, values: &Values, t: f64, h: f64) -> StepOutcome;
 

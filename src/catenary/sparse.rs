@@ -103,78 +103,99 @@ impl Matrix {
 #[derive(Default)]
 pub struct LuPattern(Option<(Vec<usize>, Vec<usize>, SymbolicLu<usize>)>);
 
-/// Two symmetric matrices on the union of their patterns, for
+/// Side of the dense blocks of [`Pair`]: the coordinates of one planar ANCF node
+/// (position and position gradient, `mesh::NODE_DOFS`).
+pub const BLOCK: usize = 4;
+
+/// One `BLOCK × BLOCK` block of both matrices, by columns: `a[c][r]` is entry
+/// `(r, c)` of the block of `A`.
+#[derive(Clone, Copy, Debug, Default)]
+struct Block {
+    a: [[f64; BLOCK]; BLOCK],
+    b: [[f64; BLOCK]; BLOCK],
+}
+
+/// Two matrices on the union of their patterns, in dense `BLOCK × BLOCK` blocks, for
 /// `y += s₁ A x₁ + s₂ B x₂` in one pass: the mass and stiffness products of the
-/// integrator's residual share their structure. Only the strict upper triangle is
-/// stored (each entry serves both of its symmetric positions) with 32-bit row
-/// indices, plus the diagonals: a third of the memory traffic of two full products.
+/// integrator's residual. The mesh numbers the coordinates node by node, so an
+/// element couples whole nodes and its entries fill node blocks (half of them zero
+/// in the mass matrix, whose axial and vertical coordinates do not couple, fewer in
+/// the tangent). A block row is a few dense 4 × 4 products on contiguous windows of
+/// `x₁`, `x₂`: no index per entry, and loops of constant length that the compiler
+/// unrolls and vectorises; each `yᵢ` is written once. Entry by entry (compressed
+/// columns, one index per entry and a scattered update) the same product took
+/// about five times the instructions on the EN 50318 mesh.
 #[derive(Clone, Debug)]
 pub struct Pair {
-    col_ptr: Vec<u32>,
-    row: Vec<u32>,
-    a: Vec<f64>,
-    b: Vec<f64>,
-    diag_a: Vec<f64>,
-    diag_b: Vec<f64>,
+    /// Block row `I` holds the blocks `row_ptr[I]..row_ptr[I + 1]` of `blocks`,
+    /// in block columns `col`.
+    row_ptr: Vec<u32>,
+    col: Vec<u32>,
+    blocks: Vec<Block>,
 }
 
 impl Pair {
-    /// `a` and `b` must be symmetric (as assembled; not checked).
+    /// `a` and `b` of the same size, a multiple of [`BLOCK`].
     pub fn new(a: &Matrix, b: &Matrix) -> Pair {
         let n = a.n();
-        assert!(a.nnz() + b.nnz() < u32::MAX as usize && n < u32::MAX as usize);
-        let (sa, sb) = (a.0.symbolic(), b.0.symbolic());
-        let (mut col_ptr, mut row, mut va, mut vb) = (vec![0u32], Vec::new(), Vec::new(), Vec::new());
-        let (mut diag_a, mut diag_b) = (vec![0.0; n], vec![0.0; n]);
-        for j in 0..n {
-            let mut ea: Vec<(usize, f64)> = (sa.col_ptr()[j]..sa.col_ptr()[j + 1]).map(|k| (sa.row_idx()[k], a.0.val()[k])).collect();
-            let mut eb: Vec<(usize, f64)> = (sb.col_ptr()[j]..sb.col_ptr()[j + 1]).map(|k| (sb.row_idx()[k], b.0.val()[k])).collect();
-            ea.sort_by_key(|e| e.0);
-            eb.sort_by_key(|e| e.0);
-            let (mut i, mut k) = (0, 0);
-            while i < ea.len() || k < eb.len() {
-                let ra = ea.get(i).map_or(usize::MAX, |e| e.0);
-                let rb = eb.get(k).map_or(usize::MAX, |e| e.0);
-                let r = ra.min(rb);
-                let x = if ra == r {
-                    i += 1;
-                    ea[i - 1].1
-                } else {
-                    0.0
-                };
-                let y = if rb == r {
-                    k += 1;
-                    eb[k - 1].1
-                } else {
-                    0.0
-                };
-                if r == j {
-                    diag_a[j] = x;
-                    diag_b[j] = y;
-                } else if r < j {
-                    row.push(r as u32);
-                    va.push(x);
-                    vb.push(y);
+        assert!(n % BLOCK == 0 && b.n() == n, "a pair of {n} × {n} and {0} × {0} matrices, not in blocks of {BLOCK}", b.n());
+        let rows = n / BLOCK;
+        assert!(rows < u32::MAX as usize);
+        // Block columns of each block row, then the entries.
+        let mut pattern: Vec<Vec<u32>> = vec![Vec::new(); rows];
+        for m in [a, b] {
+            let sym = m.0.symbolic();
+            for j in 0..n {
+                for &i in &sym.row_idx()[sym.col_ptr()[j]..sym.col_ptr()[j + 1]] {
+                    pattern[i / BLOCK].push((j / BLOCK) as u32);
                 }
             }
-            col_ptr.push(row.len() as u32);
         }
-        Pair { col_ptr, row, a: va, b: vb, diag_a, diag_b }
+        let (mut row_ptr, mut col) = (vec![0u32], Vec::new());
+        for p in &mut pattern {
+            p.sort_unstable();
+            p.dedup();
+            col.extend_from_slice(p);
+            row_ptr.push(col.len() as u32);
+        }
+        let mut blocks = vec![Block::default(); col.len()];
+        for (m, first) in [(a, true), (b, false)] {
+            let sym = m.0.symbolic();
+            for j in 0..n {
+                for k in sym.col_ptr()[j]..sym.col_ptr()[j + 1] {
+                    let i = sym.row_idx()[k];
+                    let (lo, hi) = (row_ptr[i / BLOCK] as usize, row_ptr[i / BLOCK + 1] as usize);
+                    let at = lo + col[lo..hi].binary_search(&((j / BLOCK) as u32)).expect("in the pattern");
+                    let block = &mut blocks[at];
+                    let target = if first { &mut block.a } else { &mut block.b };
+                    target[j % BLOCK][i % BLOCK] += m.0.val()[k];
+                }
+            }
+        }
+        Pair { row_ptr, col, blocks }
     }
 
     /// `y += s₁ A x₁ + s₂ B x₂`.
     pub fn mul_add(&self, x1: &[f64], s1: f64, x2: &[f64], s2: f64, y: &mut [f64]) {
-        for j in 0..x1.len() {
-            let (u, w) = (s1 * x1[j], s2 * x2[j]);
-            let mut acc = self.diag_a[j] * u + self.diag_b[j] * w;
-            for k in self.col_ptr[j] as usize..self.col_ptr[j + 1] as usize {
-                let r = self.row[k] as usize;
-                let (ak, bk) = (self.a[k], self.b[k]);
-                // Entry (r, j), r < j, and its mirror (j, r).
-                y[r] += ak * u + bk * w;
-                acc += s1 * ak * x1[r] + s2 * bk * x2[r];
+        let rows = self.row_ptr.len() - 1;
+        let (x1, x2, y) = (&x1[..rows * BLOCK], &x2[..rows * BLOCK], &mut y[..rows * BLOCK]);
+        for (r, yr) in y.chunks_exact_mut(BLOCK).enumerate() {
+            let mut acc = [0.0; BLOCK];
+            let (lo, hi) = (self.row_ptr[r] as usize, self.row_ptr[r + 1] as usize);
+            for (block, &c) in self.blocks[lo..hi].iter().zip(&self.col[lo..hi]) {
+                let c = c as usize * BLOCK;
+                let u: &[f64; BLOCK] = x1[c..c + BLOCK].try_into().unwrap();
+                let w: &[f64; BLOCK] = x2[c..c + BLOCK].try_into().unwrap();
+                for k in 0..BLOCK {
+                    let (uk, wk) = (s1 * u[k], s2 * w[k]);
+                    for i in 0..BLOCK {
+                        acc[i] += block.a[k][i] * uk + block.b[k][i] * wk;
+                    }
+                }
             }
-            y[j] += acc;
+            for (y, a) in yr.iter_mut().zip(acc) {
+                *y += a;
+            }
         }
     }
 }
@@ -233,10 +254,23 @@ mod tests {
         assert_eq!(d[1], 2.0);
         assert_eq!(d[0], 4.0);
         // The pair product equals the two products.
+        // (In blocks of four: eight coordinates.)
+        let n = 8;
+        let mut a = Assembly::new(n);
+        for i in 0..n {
+            a.add(i, i, 2.0 + i as f64);
+            if i + 1 < n {
+                a.add(i, i + 1, -1.0);
+                a.add(i + 1, i, -1.0);
+            }
+        }
+        let x: Vec<f64> = (0..n).map(|i| 1.0 + i as f64).collect();
         let mut e = Assembly::new(n);
         e.add(0, 5, 3.0);
         e.add(5, 0, 3.0);
         e.add(2, 2, -1.0);
+        e.add(7, 1, 0.5);
+        e.add(1, 7, 0.5);
         let (ma, mb) = (a.build(), e.build());
         let p = Pair::new(&ma, &mb);
         let x2: Vec<f64> = (0..n).map(|i| (i * i) as f64).collect();

@@ -47,6 +47,12 @@ const MAX_ITERATIONS: usize = 60;
 ///
 /// `extra` is a further external load (empty for none).
 pub fn solve(mesh: &Mesh, q0: &[f64], extra: &[f64], constraints: &[Constraint]) -> Result<Equilibrium, String> {
+    solve_reusing(mesh, q0, extra, constraints, &mut LuPattern::default())
+}
+
+/// [`solve`] with the symbolic LU analysis of `pattern` reused while the matrix's
+/// pattern is the same (the form finding's passes share it).
+fn solve_reusing(mesh: &Mesh, q0: &[f64], extra: &[f64], constraints: &[Constraint], pattern: &mut LuPattern) -> Result<Equilibrium, String> {
     let n = mesh.ndof();
     let m = constraints.len();
     // The model without the constrained droppers and springs: their forces are the
@@ -66,7 +72,6 @@ pub fn solve(mesh: &Mesh, q0: &[f64], extra: &[f64], constraints: &[Constraint])
     let mut q = q0.to_vec();
     let mut lambda = vec![0.0; m];
     let scale = mesh.total_weight().max(1.0);
-    let mut pattern = LuPattern::default();
     for it in 1..=MAX_ITERATIONS {
         // Residual r = f_ext − f_int + Σ λ b, constraint residual −g.
         let mut r = gravity.clone();
@@ -111,7 +116,7 @@ pub fn solve(mesh: &Mesh, q0: &[f64], extra: &[f64], constraints: &[Constraint])
         fixed.resize(n + m, false);
         a.constrain(&fixed);
         let res = rhs.iter().fold(0.0f64, |acc, v| acc.max(v.abs()));
-        let lu = a.build().lu_reusing(&mut pattern)?;
+        let lu = a.build().lu_reusing(pattern)?;
         lu.solve_in_place(&mut rhs);
         if rhs.iter().any(|v| !v.is_finite()) {
             return Err("static solve: singular equilibrium matrix".into());
@@ -197,9 +202,10 @@ pub fn form_find(mesh: &mut Mesh, layout: &Layout, design: &CatenaryDesign) -> R
     let mut q = mesh.initial.clone();
     let mut passes = 0;
     let mut history = vec![None; mesh.wires.len()];
+    let mut pattern = LuPattern::default();
     loop {
         passes += 1;
-        let eq = solve(mesh, &q, &[], &constraints)?;
+        let eq = solve_reusing(mesh, &q, &[], &constraints, &mut pattern)?;
         q = eq.q;
         let mut length_change = 0.0f64;
         for (k, c) in constraints.iter().enumerate() {

@@ -338,6 +338,8 @@ fn variables() -> Vec<Variable> {
     for k in 1..PANTOGRAPHS {
         v.extend(trailing_variables(k));
     }
+    let used = used_variables(&v);
+    v.extend(used);
     v
 }
 
@@ -394,16 +396,135 @@ fn trailing_variables(k: usize) -> Vec<Variable> {
     v
 }
 
+/// Value reference of the first `<parameter>.used` variable, after the trailing
+/// pantographs' ([`USED`] gives their order).
+const USED_BASE: u32 = TRAILING_BASE + (PANTOGRAPHS as u32 - 1) * PER_PANTOGRAPH;
+
+/// What a design parameter's value in force is read from: the designs that
+/// initialisation built (preset or files, overridden by the parameters that are
+/// set) and the integrator's ρ∞.
+type InForce = fn(&CatenaryDesign, &PantographDesign, f64) -> f64;
+
+/// The design parameters whose start value −1 means "the line's" or "the
+/// pantograph's", each with the value in force, which initialisation publishes as
+/// the calculated parameter `<parameter>.used` (FMI 2.0 §2.2.7: causality
+/// calculatedParameter, variability fixed, initial calculated: readable in
+/// Initialization Mode once the parameters are set, and after it). Values that a
+/// line file may give per span or per support (span length, pre-sag, encumbrance)
+/// report the largest; a stage the pantograph does not have reports 0.
+const USED: &[(V, InForce)] = &[
+    (V::Spans, |c, _, _| c.spans.len() as f64),
+    (V::SpanLength, |c, _, _| c.spans.iter().map(|s| s.length).fold(0.0, f64::max)),
+    (V::CwMass, |c, _, _| c.contact_wire.mass_per_length),
+    (V::CwTension, |c, _, _| c.contact_wire.tension),
+    (V::CwEa, |c, _, _| c.contact_wire.ea),
+    (V::CwEi, |c, _, _| c.contact_wire.ei),
+    (V::MwMass, |c, _, _| c.messenger_wire.mass_per_length),
+    (V::MwTension, |c, _, _| c.messenger_wire.tension),
+    (V::MwEa, |c, _, _| c.messenger_wire.ea),
+    (V::MwEi, |c, _, _| c.messenger_wire.ei),
+    (V::Encumbrance, |c, _, _| c.supports.iter().map(|s| s.encumbrance).fold(0.0, f64::max)),
+    (V::CwHeight, |c, _, _| c.contact_wire_height),
+    (V::Presag, |c, _, _| c.spans.iter().map(|s| s.presag).fold(0.0, f64::max)),
+    (V::DropperMass, |c, _, _| c.dropper_mass_per_length),
+    (V::DropperStiffness, |c, _, _| c.dropper_stiffness),
+    // 0: the droppers have dropper.stiffness (the parameter's own convention).
+    (V::DropperEa, |c, _, _| c.dropper_ea.unwrap_or(0.0)),
+    (V::ClampContact, |c, _, _| c.clamp_mass_contact),
+    (V::ClampMessenger, |c, _, _| c.clamp_mass_messenger),
+    (V::SteadyArmMass, |c, _, _| c.steady_arm_mass),
+    (V::SteadyArmStiffness, |c, _, _| c.steady_arm_stiffness),
+    (V::MessengerSupportStiffness, |c, _, _| c.messenger_support_stiffness),
+    (V::Alpha, |c, _, _| c.rayleigh_alpha),
+    (V::Beta, |c, _, _| c.rayleigh_beta),
+    (V::ElementLength, |c, _, _| c.element_length),
+    (V::FirstSpan, |c, _, _| (c.evaluated_spans.start + 1) as f64),
+    (V::LastSpan, |c, _, _| c.evaluated_spans.end as f64),
+    (V::Stages, |_, p, _| p.stages.len() as f64),
+    (V::M1, |_, p, _| p.stages.first().map_or(0.0, |s| s.mass)),
+    (V::K1, |_, p, _| p.stages.first().map_or(0.0, |s| s.stiffness)),
+    (V::C1, |_, p, _| p.stages.first().map_or(0.0, |s| s.damping)),
+    (V::M2, |_, p, _| p.stages.get(1).map_or(0.0, |s| s.mass)),
+    (V::K2, |_, p, _| p.stages.get(1).map_or(0.0, |s| s.stiffness)),
+    (V::C2, |_, p, _| p.stages.get(1).map_or(0.0, |s| s.damping)),
+    (V::M3, |_, p, _| p.stages.get(2).map_or(0.0, |s| s.mass)),
+    (V::K3, |_, p, _| p.stages.get(2).map_or(0.0, |s| s.stiffness)),
+    (V::C3, |_, p, _| p.stages.get(2).map_or(0.0, |s| s.damping)),
+    (V::StaticUplift, |_, p, _| p.static_uplift),
+    (V::AeroCoefficient, |_, p, _| p.aero_coefficient),
+    (V::RhoInf, |_, _, rho| rho),
+];
+
+/// The `<parameter>.used` variables, in the order of [`USED`], declared like their
+/// parameter (type, quantity) from its declaration in `declared`.
+fn used_variables(declared: &[Variable]) -> Vec<Variable> {
+    USED.iter()
+        .enumerate()
+        .map(|(i, &(parameter, _))| {
+            let p = &declared[parameter as usize];
+            let used = match p.start {
+                railfmu_fmi::Value::Integer(_) => Variable::integer(USED_BASE + i as u32, format!("{}.used", p.name), 0),
+                _ => Variable { quantity: p.quantity, ..Variable::real(USED_BASE + i as u32, format!("{}.used", p.name), 0.0) },
+            };
+            used.calculated_parameter().describe(
+                "Value in force of the parameter named without .used: its own where set, else the line's or the pantograph's (per span or support: the largest; a stage the pantograph lacks: 0)",
+            )
+        })
+        .collect()
+}
+
 const DOCUMENTATION: &str = include_str!("pantograph_catenary.html");
 
 /// The PantographCatenary FMU.
 pub struct PantographCatenary {
     run: Option<Run>,
+    /// What the last initialisation found the user should know (see
+    /// [`PantographCatenary::experiment_warnings`]).
+    warnings: Vec<String>,
 }
 
 impl Clone for PantographCatenary {
     fn clone(&self) -> Self {
-        PantographCatenary { run: self.run.clone() }
+        PantographCatenary { run: self.run.clone(), warnings: self.warnings.clone() }
+    }
+}
+
+impl PantographCatenary {
+    /// The warnings of an experiment on `run`: a stop time beyond the end of the
+    /// line at the start speed (the step that reaches the end is discarded, and the
+    /// last span's end effects, the contact force rising towards the anchor, are no
+    /// part of any line's behaviour), and an evaluation section that takes in the
+    /// first or the last span, where those end effects are.
+    fn experiment_warnings(run: &Run, ctx: &Context) -> Vec<String> {
+        let mut warnings = Vec::new();
+        let (length, speed) = (run.line.length(), run.inputs.speed);
+        if let Some(stop) = ctx.stop_time {
+            // Also at speed 0 (never reaches it) nothing to say.
+            let end = ctx.start_time + (length - run.x) / speed;
+            if speed > 0.0 && stop > end {
+                warnings.push(format!(
+                    "the stop time {stop} s lies beyond the end of the line: at the start speed {speed:.3} m/s the first pantograph, starting at {:.2} m, reaches the end of the modelled catenary ({length:.2} m) at t = {end:.3} s, where the step that would take it further is discarded; the statistics cover only stats.first_span to stats.last_span",
+                    run.x
+                ));
+            }
+        }
+        let spans = &run.catenary.evaluated_spans;
+        let last = run.catenary.spans.len();
+        if spans.start == 0 || spans.end == last {
+            warnings.push(format!(
+                "the statistics evaluate spans {} to {} of {last}, which include the {} span: the end effects there (the contact force rises towards the anchor) are in them; EN 50318 evaluates spans away from both ends",
+                spans.start + 1,
+                spans.end,
+                if spans.start == 0 && spans.end == last {
+                    "first and the last"
+                } else if spans.start == 0 {
+                    "first"
+                } else {
+                    "last"
+                }
+            ));
+        }
+        warnings
     }
 }
 
@@ -435,6 +556,8 @@ struct Run {
     x: f64,
     /// Largest integration step, `solver.step` [s].
     max_step: f64,
+    /// The integrator's ρ∞ (`solver.rho_inf` or the formulation's default).
+    rho_inf: f64,
     /// The inputs at the last communication point, where the next step's ramps
     /// start (and what the outputs were computed with).
     inputs: Inputs,
@@ -454,6 +577,7 @@ impl Clone for Run {
             head_half_width: self.head_half_width,
             x: self.x,
             max_step: self.max_step,
+            rho_inf: self.rho_inf,
             inputs: self.inputs,
             supports: self.supports.clone(),
         }
@@ -701,7 +825,7 @@ impl Run {
         }
         let positions = catenary.support_positions();
         let supports = (catenary.evaluated_spans.start..=catenary.evaluated_spans.end).map(|i| (i, positions[i])).collect();
-        let run = Run { catenary, line, units, formulation, contact_stiffness, head_ref, head_half_width, x: x0, max_step: h, inputs, supports };
+        let run = Run { catenary, line, units, formulation, contact_stiffness, head_ref, head_half_width, x: x0, max_step: h, rho_inf, inputs, supports };
         Ok(run)
     }
 
@@ -823,13 +947,27 @@ impl Model for PantographCatenary {
     }
 
     fn new() -> Self {
-        PantographCatenary { run: None }
+        PantographCatenary { run: None, warnings: Vec::new() }
+    }
+
+    fn warnings(&self) -> Vec<String> {
+        self.warnings.clone()
     }
 
     fn initialize(&mut self, ctx: &Context, values: &mut Values) -> Result<(), String> {
         let run = Run::new(values, &ctx.resources)?;
+        self.warnings = Self::experiment_warnings(&run, ctx);
         values.set_real(V::LineLength, run.line.length());
         values.set_real(V::WaveSpeed, run.catenary.contact_wire.wave_speed());
+        let pantograph = run.units[0].pantograph.design();
+        for (i, &(parameter, in_force)) in USED.iter().enumerate() {
+            let x = in_force(&run.catenary, pantograph, run.rho_inf);
+            let vr = USED_BASE + i as u32;
+            match values.get(parameter as u32) {
+                Some(railfmu_fmi::Value::Integer(_)) => values.put(vr, railfmu_fmi::Value::Integer(x as i32)),
+                _ => values.set_real(vr, x),
+            }
+        }
         self.run = Some(run);
         Ok(())
     }
@@ -967,7 +1105,7 @@ mod tests {
     #[test]
     fn declaration_is_consistent() {
         PantographCatenary::info().validate().unwrap();
-        assert_eq!(variables().len(), TRAILING_BASE as usize + (PANTOGRAPHS - 1) * PER_PANTOGRAPH as usize);
+        assert_eq!(variables().len(), USED_BASE as usize + USED.len());
         // The trailing pantographs' references in their declared order.
         let vars = variables();
         for k in 1..PANTOGRAPHS {
@@ -1061,6 +1199,101 @@ mod tests {
                 assert!((0.1 - 2e-3 - 1e-9..=0.1 + 1e-9).contains(&reached), "{reached}");
             }
             other => panic!("{other:?}"),
+        }
+    }
+
+    /// A stop time past the point where the pantograph, at its start speed, reaches
+    /// the end of the line gives a warning naming the line's length and that time;
+    /// one before it does not. An evaluation section with an end span warns too.
+    #[test]
+    fn stop_time_beyond_the_line_warns() {
+        let mut v = two_spans();
+        v.set_real(V::StartPosition, 110.0);
+        v.set_real(V::Speed, 100.0);
+        let mut m = PantographCatenary::new();
+        let at = |stop: f64| Context { resources: ".".into(), tolerance: None, start_time: 1.0, stop_time: Some(stop) };
+        // 10 m left at 100 m/s from t = 1 s: the end at t = 1.1 s.
+        m.initialize(&at(1.2), &mut v).unwrap();
+        let w = m.warnings();
+        assert!(w.iter().any(|w| w.contains("(120.00 m) at t = 1.100 s") && w.contains("stop time 1.2 s")), "{w:?}");
+        // The two spans evaluated are the first and the last.
+        assert!(w.iter().any(|w| w.contains("spans 1 to 2 of 2") && w.contains("first and the last")), "{w:?}");
+        m.initialize(&at(1.09), &mut v).unwrap();
+        assert!(!m.warnings().iter().any(|w| w.contains("stop time")), "{:?}", m.warnings());
+        // Three spans, the middle one evaluated, no stop time: nothing to say.
+        v.put(V::Spans as u32, Value::Integer(3));
+        v.put(V::FirstSpan as u32, Value::Integer(2));
+        v.set_real(V::StartPosition, 0.0);
+        m.initialize(&Context { stop_time: None, ..at(0.0) }, &mut v).unwrap();
+        assert_eq!(m.warnings(), Vec::<String>::new());
+    }
+
+    /// Every parameter whose start value −1 stands for the line's or the pantograph's
+    /// value has a `<parameter>.used` that initialisation sets to the value in force:
+    /// the EN 50318:2002 reference model's (its published tables: wires, droppers,
+    /// supports, damping, the two-mass pantograph) where left at −1, the parameter's
+    /// where set.
+    #[test]
+    fn values_in_force_are_published() {
+        use railfmu_fmi::Causality;
+        let vars = variables();
+        let sentinels: Vec<&Variable> =
+            vars.iter().filter(|v| v.causality == Causality::Parameter && (v.start == Value::Real(FROM_PRESET) || v.start == Value::Integer(-1))).collect();
+        assert!(sentinels.len() >= 38, "{} sentinel parameters", sentinels.len());
+        for p in &sentinels {
+            let used = vars.iter().find(|v| v.name == format!("{}.used", p.name)).unwrap_or_else(|| panic!("{}.used is missing", p.name));
+            assert_eq!(used.causality, Causality::CalculatedParameter);
+            assert_eq!(std::mem::discriminant(&used.start), std::mem::discriminant(&p.start), "{}", p.name);
+            assert_eq!(used.quantity, p.quantity, "{}", p.name);
+        }
+        let mut v = two_spans();
+        v.set_real(V::CwTension, 21_000.0);
+        v.set_real(V::K2, 60.0);
+        let mut m = PantographCatenary::new();
+        m.initialize(&Context { resources: ".".into(), tolerance: None, start_time: 0.0, stop_time: None }, &mut v).unwrap();
+        let used = |p: V| {
+            let name = format!("{}.used", vars[p as usize].name);
+            match v.get(vars.iter().find(|x| x.name == name).unwrap().value_reference) {
+                Some(Value::Real(x)) => *x,
+                Some(Value::Integer(i)) => *i as f64,
+                other => panic!("{name}: {other:?}"),
+            }
+        };
+        use V::*;
+        let expected = [
+            (Spans, 2.0),
+            (SpanLength, 60.0),
+            (CwMass, 1.35),
+            (CwTension, 21_000.0),
+            (CwEi, 195.0),
+            (MwMass, 1.07),
+            (MwTension, 16_000.0),
+            (MwEi, 131.7),
+            (Encumbrance, 1.2),
+            (CwHeight, 5.3),
+            (Presag, 0.0),
+            (DropperStiffness, 1e5),
+            (SteadyArmStiffness, 300.0),
+            (MessengerSupportStiffness, 5e4),
+            (Alpha, 0.0125),
+            (Beta, 1e-4),
+            (ElementLength, 1.0),
+            (FirstSpan, 1.0),
+            (LastSpan, 2.0),
+            (Stages, 2.0),
+            (M1, 7.2),
+            (K1, 4200.0),
+            (C1, 10.0),
+            (M2, 15.0),
+            (K2, 60.0),
+            (C2, 90.0),
+            (M3, 0.0),
+            (StaticUplift, 120.0),
+            (AeroCoefficient, 0.0),
+            (RhoInf, 1.0),
+        ];
+        for (p, x) in expected {
+            assert_eq!(used(p), x, "{}.used", vars[p as usize].name);
         }
     }
 

@@ -191,3 +191,90 @@ def test_fmu_state_restores_and_moves_to_a_fresh_instance_bit_identically(fmu, f
         s.freeFMUstate(st)
         s.terminate()
         s.freeInstance()
+
+
+def initialised(fmu, start: dict, stop_time=None):
+    """An instance initialised with `start` (and the stop time given to
+    fmi2SetupExperiment): (slave, value references by name, status of
+    fmi2ExitInitializationMode, the messages it logged with debug logging off)."""
+    from fmpy import extract, read_model_description
+    from fmpy.fmi2 import FMU2Slave
+    from conftest import log_for, make_callbacks
+    d = extract(str(fmu))
+    md = read_model_description(d)
+    var = {v.name: v for v in md.modelVariables}
+    s = FMU2Slave(guid=md.guid, unzipDirectory=d, modelIdentifier=NAME, instanceName="pc")
+    cb, env = make_callbacks()
+    s.callbacks = cb  # kept alive with the instance
+    s.instantiate(callbacks=cb, loggingOn=False)
+    s.setupExperiment(startTime=0.0, stopTime=stop_time)
+    s.enterInitializationMode()
+    for name, value in start.items():
+        v = var[name]
+        (s.setInteger if v.type == "Integer" else s.setReal)([v.valueReference], [value])
+    status = s.exitInitializationMode()
+    return s, d, var, status, log_for(env)
+
+
+def test_values_in_force_read_back_as_the_line_and_pantograph_files(fmu):
+    """The parameters left at -1 ("the line's", "the pantograph's") publish the value
+    in force as `<name>.used`: those of the preset's shipped line and pantograph files
+    (read here from the FMU's resources, not from the FMU), and an override where set."""
+    import json
+    s, d, var, status, _ = initialised(fmu, {"contact_wire.tension": 21000.0, "pantograph.m1": 8.0})
+    line = json.loads((pathlib.Path(d) / "resources" / "lines" / "EN50318-2002.json").read_text())
+    pan = json.loads((pathlib.Path(d) / "resources" / "pantographs" / "EN50318-2002.json").read_text())
+    expected = {
+        "catenary.spans": sum(g["count"] for g in line["spans"]),
+        "catenary.span_length": line["spans"][0]["length"],
+        "contact_wire.mass_per_length": line["contact_wire"]["mass_per_length"],
+        "contact_wire.tension": 21000.0,
+        "contact_wire.EA": line["contact_wire"]["EA"],
+        "contact_wire.EI": line["contact_wire"]["EI"],
+        "messenger_wire.tension": line["messenger_wire"]["tension"],
+        "messenger_wire.EI": line["messenger_wire"]["EI"],
+        "catenary.encumbrance": line["supports"][0]["encumbrance"],
+        "catenary.contact_wire_height": line["contact_wire_height"],
+        "dropper.stiffness": line["droppers"]["stiffness"],
+        "steady_arm.stiffness": line["steady_arm"]["stiffness"],
+        "messenger_support.stiffness": line["messenger_support"]["stiffness"],
+        "damping.alpha": line["damping"]["alpha"],
+        "damping.beta": line["damping"]["beta"],
+        "catenary.element_length": line["element_length"],
+        "stats.first_span": line["evaluated_spans"][0],
+        "stats.last_span": line["evaluated_spans"][1],
+        "pantograph.masses": len(pan["masses"]),
+        "pantograph.m1": 8.0,
+        "pantograph.k1": pan["masses"][0]["stiffness"],
+        "pantograph.c2": pan["masses"][1]["damping"],
+        "pantograph.static_uplift": pan["static_uplift"],
+        "pantograph.aero_coefficient": pan["aero_coefficient"],
+        "solver.rho_inf": 1.0,
+    }
+    try:
+        assert status == 0
+        for name, x in expected.items():
+            v = var[f"{name}.used"]
+            assert v.causality == "calculatedParameter", name
+            got = (s.getInteger if v.type == "Integer" else s.getReal)([v.valueReference])[0]
+            assert got == x, f"{name}.used = {got}, expected {x}"
+    finally:
+        s.terminate()
+        s.freeInstance()
+
+
+def test_stop_time_beyond_the_line_is_a_warning(fmu):
+    """A stop time at which the pantograph would have run past the line at its start
+    speed: fmi2ExitInitializationMode returns fmi2Warning and logs, with debug logging
+    off, the line's length and the time at which the pantograph reaches its end
+    (600 m from 0 at 100 m/s: 6 s). A stop time before that: fmi2OK and no message."""
+    s, _, _, status, log = initialised(fmu, {"speed": 100.0}, stop_time=10.0)
+    s.terminate()
+    s.freeInstance()
+    warnings = [r.message for r in log if r.status == 1]
+    assert status == 1, [str(r) for r in log]
+    assert any("(600.00 m) at t = 6.000 s" in w and "stop time 10" in w for w in warnings), [str(r) for r in log]
+    s, _, _, status, log = initialised(fmu, {"speed": 100.0}, stop_time=5.9)
+    s.terminate()
+    s.freeInstance()
+    assert status == 0 and not [r for r in log if r.status == 1], [str(r) for r in log]
