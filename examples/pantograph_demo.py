@@ -12,7 +12,10 @@ from the first support until the contact point has left the evaluated spans (5 a
 6). For every run a CSV file (time, position, contact force raw and 20 Hz filtered,
 head height, contact-wire uplift) is written, one PNG plots the filtered contact
 force and the uplift along the line, and a table compares the statistics with the
-EN 50318:2002 acceptance ranges.
+EN 50318:2002 acceptance ranges. A fourth run at 300 km/h (ECF) raises a second
+pantograph at the default spacing (pantograph[2].offset, 200 m behind the first) and
+plots the contact force of each over its own position: the trailing one rides on the
+wave that the leading one left on the line.
 """
 
 from __future__ import annotations
@@ -64,6 +67,47 @@ def run(fmu_dir, kmh: float, formulation: str, interval: float) -> dict:
                           start_values={"preset": "EN50318-2002", "speed": v, "contact.formulation": formulation},
                           output=RECORDED + [s[0] for s in STATS])
     return {"label": f"en50318_2002_{kmh:g}kmh_{formulation}", "kmh": kmh, "formulation": formulation, "result": r}
+
+
+TRAILING = ["pantograph[2].contact.position", "pantograph[2].contact.force_filtered", "pantograph[2].stats.mean", "pantograph[2].stats.std"]
+
+
+def run_two(fmu_dir, kmh: float, interval: float) -> dict:
+    """Two pantographs, the second at its default offset (200 m): the first starts
+    that far along the line, so that both are on it, and the run lasts until the
+    trailing one has left the evaluated spans."""
+    from fmpy import read_model_description
+    offset = next(float(v.start) for v in read_model_description(fmu_dir).modelVariables if v.name == "pantograph[2].offset")
+    v = kmh / 3.6
+    stop = round(END_OF_EVALUATION / v / interval) * interval
+    r = fmpy.simulate_fmu(fmu_dir, stop_time=stop, output_interval=interval,
+                          start_values={"preset": "EN50318-2002", "speed": v, "pantograph.count": 2,
+                                        "pantograph.start_position": offset},
+                          output=RECORDED + [s[0] for s in STATS] + TRAILING)
+    return {"label": f"en50318_2002_{kmh:g}kmh_two_pantographs", "kmh": kmh, "offset": offset, "result": r}
+
+
+def plot_two(out: str, two: dict) -> str:
+    r = two["result"]
+    fig, ax = plt.subplots(figsize=(11, 4))
+    ax.plot(r["contact.position"], r["contact.force_filtered"], lw=0.8, label="leading pantograph")
+    ax.plot(r["pantograph[2].contact.position"], r["pantograph[2].contact.force_filtered"], lw=0.8,
+            label=f"trailing pantograph, {two['offset']:g} m behind")
+    ax.axvspan(240.0, 360.0, color="0.9", zorder=0)
+    for s in range(0, 601, 60):
+        ax.axvline(s, color="0.7", lw=0.5)
+    ax.grid(alpha=0.3)
+    ax.set_xlim(0.0, END_OF_EVALUATION + two["offset"])
+    ax.set_xlabel("position of each contact point along the catenary [m] (grey: the evaluated spans)")
+    ax.set_ylabel("contact force, 0-20 Hz [N]")
+    ax.set_title(f"Two pantographs at {two['kmh']:g} km/h, ECF: std over spans 5-6 "
+                 f"{float(r['stats.std'][-1]):.1f} N leading, {float(r['pantograph[2].stats.std'][-1]):.1f} N trailing")
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    path = os.path.join(out, "en50318_2002_two_pantographs.png")
+    fig.savefig(path, dpi=120)
+    plt.close(fig)
+    return path
 
 
 def write_csv(out: str, run: dict) -> str:
@@ -133,6 +177,16 @@ def main(argv=None) -> int:
         return 1
     files = [write_csv(args.out, r) for r in runs] + [plot(args.out, runs)]
     print_table(runs)
+    print("  running 300 km/h, ECF, two pantographs ...", flush=True)
+    try:
+        two = run_two(fmu_dir, 300, args.interval)
+        files.append(plot_two(args.out, two))
+        r = two["result"]
+        print(f"two pantographs {two['offset']:g} m apart at 300 km/h over spans 5-6: mean {float(r['stats.mean'][-1]):.1f} / "
+              f"{float(r['pantograph[2].stats.mean'][-1]):.1f} N, std {float(r['stats.std'][-1]):.1f} / "
+              f"{float(r['pantograph[2].stats.std'][-1]):.1f} N (leading / trailing)")
+    except Exception as e:  # report, keep the other runs
+        print(f"  two pantographs failed: {e}", file=sys.stderr)
     print("Files written to %s:" % args.out)
     for f in files:
         print("  " + os.path.relpath(f, args.out))

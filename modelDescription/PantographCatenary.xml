@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="PantographCatenary" guid="{58eb4de8-7986-7afb-f9a0-22ea3a9ff6b6}" description="Pantograph running under an overhead contact line: ANCF contact and messenger wires with droppers, lumped-mass pantograph, penalty or constraint contact, EN 50318 contact-force statistics" author="railfmu" version="0.1.0" generationTool="railfmu 0.1.0" generationDateAndTime="2026-12-22T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="PantographCatenary" guid="{66f80594-3511-bf88-b254-4767ed639900}" description="Pantograph running under an overhead contact line: ANCF contact and messenger wires with droppers, lumped-mass pantograph, penalty or constraint contact, EN 50318 contact-force statistics" author="railfmu" version="0.1.0" generationTool="railfmu 0.1.0" generationDateAndTime="2026-12-22T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="PantographCatenary" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -545,6 +545,162 @@
     <ScalarVariable name="pantograph[3].stats.support_uplift_max" valueReference="111" description="Largest uplift of the contact wire at a support of the evaluated spans while this pantograph is the nearest to it" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Length" unit="m" displayUnit="mm"/>
     </ScalarVariable>
+    <!-- index 113 -->
+    <ScalarVariable name="catenary.spans.used" valueReference="112" description="Value in force of the parameter named without .used: its own where set, else the line&apos;s or the pantograph&apos;s (per span or support: the largest; a stage the pantograph lacks: 0)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
+    <!-- index 114 -->
+    <ScalarVariable name="catenary.span_length.used" valueReference="113" description="Value in force of the parameter named without .used: its own where set, else the line&apos;s or the pantograph&apos;s (per span or support: the largest; a stage the pantograph lacks: 0)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real declaredType="Length" unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- index 115 -->
+    <ScalarVariable name="contact_wire.mass_per_length.used" valueReference="114" description="Value in force of the parameter named without .used: its own where set, else the line&apos;s or the pantograph&apos;s (per span or support: the largest; a stage the pantograph lacks: 0)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real declaredType="MassPerLength" unit="kg/m"/>
+    </ScalarVariable>
+    <!-- index 116 -->
+    <ScalarVariable name="contact_wire.tension.used" valueReference="115" description="Value in force of the parameter named without .used: its own where set, else the line&apos;s or the pantograph&apos;s (per span or support: the largest; a stage the pantograph lacks: 0)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real declaredType="Force" unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- index 117 -->
+    <ScalarVariable name="contact_wire.EA.used" valueReference="116" description="Value in force of the parameter named without .used: its own where set, else the line&apos;s or the pantograph&apos;s (per span or support: the largest; a stage the pantograph lacks: 0)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real declaredType="Force" unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- index 118 -->
+    <ScalarVariable name="contact_wire.EI.used" valueReference="117" description="Value in force of the parameter named without .used: its own where set, else the line&apos;s or the pantograph&apos;s (per span or support: the largest; a stage the pantograph lacks: 0)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real declaredType="BendingStiffness" unit="N.m2"/>
+    </ScalarVariable>
+    <!-- index 119 -->
+    <ScalarVariable name="messenger_wire.mass_per_length.used" valueReference="118" description="Value in force of the parameter named without .used: its own where set, else the line&apos;s or the pantograph&apos;s (per span or support: the largest; a stage the pantograph lacks: 0)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real declaredType="MassPerLength" unit="kg/m"/>
+    </ScalarVariable>
+    <!-- index 120 -->
+    <ScalarVariable name="messenger_wire.tension.used" valueReference="119" description="Value in force of the parameter named without .used: its own where set, else the line&apos;s or the pantograph&apos;s (per span or support: the largest; a stage the pantograph lacks: 0)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real declaredType="Force" unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- index 121 -->
+    <ScalarVariable name="messenger_wire.EA.used" valueReference="120" description="Value in force of the parameter named without .used: its own where set, else the line&apos;s or the pantograph&apos;s (per span or support: the largest; a stage the pantograph lacks: 0)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real declaredType="Force" unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- index 122 -->
+    <ScalarVariable name="messenger_wire.EI.used" valueReference="121" description="Value in force of the parameter named without .used: its own where set, else the line&apos;s or the pantograph&apos;s (per span or support: the largest; a stage the pantograph lacks: 0)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real declaredType="BendingStiffness" unit="N.m2"/>
+    </ScalarVariable>
+    <!-- index 123 -->
+    <ScalarVariable name="catenary.encumbrance.used" valueReference="122" description="Value in force of the parameter named without .used: its own where set, else the line&apos;s or the pantograph&apos;s (per span or support: the largest; a stage the pantograph lacks: 0)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real declaredType="Length" unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- index 124 -->
+    <ScalarVariable name="catenary.contact_wire_height.used" valueReference="123" description="Value in force of the parameter named without .used: its own where set, else the line&apos;s or the pantograph&apos;s (per span or support: the largest; a stage the pantograph lacks: 0)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real declaredType="Length" unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- index 125 -->
+    <ScalarVariable name="catenary.presag.used" valueReference="124" description="Value in force of the parameter named without .used: its own where set, else the line&apos;s or the pantograph&apos;s (per span or support: the largest; a stage the pantograph lacks: 0)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real declaredType="Length" unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- index 126 -->
+    <ScalarVariable name="dropper.mass_per_length.used" valueReference="125" description="Value in force of the parameter named without .used: its own where set, else the line&apos;s or the pantograph&apos;s (per span or support: the largest; a stage the pantograph lacks: 0)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real declaredType="MassPerLength" unit="kg/m"/>
+    </ScalarVariable>
+    <!-- index 127 -->
+    <ScalarVariable name="dropper.stiffness.used" valueReference="126" description="Value in force of the parameter named without .used: its own where set, else the line&apos;s or the pantograph&apos;s (per span or support: the largest; a stage the pantograph lacks: 0)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real declaredType="TranslationalStiffness" unit="N/m" displayUnit="kN/mm"/>
+    </ScalarVariable>
+    <!-- index 128 -->
+    <ScalarVariable name="dropper.EA.used" valueReference="127" description="Value in force of the parameter named without .used: its own where set, else the line&apos;s or the pantograph&apos;s (per span or support: the largest; a stage the pantograph lacks: 0)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real declaredType="Force" unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- index 129 -->
+    <ScalarVariable name="clamp.mass_contact.used" valueReference="128" description="Value in force of the parameter named without .used: its own where set, else the line&apos;s or the pantograph&apos;s (per span or support: the largest; a stage the pantograph lacks: 0)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real declaredType="Mass" unit="kg"/>
+    </ScalarVariable>
+    <!-- index 130 -->
+    <ScalarVariable name="clamp.mass_messenger.used" valueReference="129" description="Value in force of the parameter named without .used: its own where set, else the line&apos;s or the pantograph&apos;s (per span or support: the largest; a stage the pantograph lacks: 0)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real declaredType="Mass" unit="kg"/>
+    </ScalarVariable>
+    <!-- index 131 -->
+    <ScalarVariable name="steady_arm.mass.used" valueReference="130" description="Value in force of the parameter named without .used: its own where set, else the line&apos;s or the pantograph&apos;s (per span or support: the largest; a stage the pantograph lacks: 0)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real declaredType="Mass" unit="kg"/>
+    </ScalarVariable>
+    <!-- index 132 -->
+    <ScalarVariable name="steady_arm.stiffness.used" valueReference="131" description="Value in force of the parameter named without .used: its own where set, else the line&apos;s or the pantograph&apos;s (per span or support: the largest; a stage the pantograph lacks: 0)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real declaredType="TranslationalStiffness" unit="N/m" displayUnit="kN/mm"/>
+    </ScalarVariable>
+    <!-- index 133 -->
+    <ScalarVariable name="messenger_support.stiffness.used" valueReference="132" description="Value in force of the parameter named without .used: its own where set, else the line&apos;s or the pantograph&apos;s (per span or support: the largest; a stage the pantograph lacks: 0)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real declaredType="TranslationalStiffness" unit="N/m" displayUnit="kN/mm"/>
+    </ScalarVariable>
+    <!-- index 134 -->
+    <ScalarVariable name="damping.alpha.used" valueReference="133" description="Value in force of the parameter named without .used: its own where set, else the line&apos;s or the pantograph&apos;s (per span or support: the largest; a stage the pantograph lacks: 0)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real declaredType="Rate" unit="1/s"/>
+    </ScalarVariable>
+    <!-- index 135 -->
+    <ScalarVariable name="damping.beta.used" valueReference="134" description="Value in force of the parameter named without .used: its own where set, else the line&apos;s or the pantograph&apos;s (per span or support: the largest; a stage the pantograph lacks: 0)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real declaredType="Time" unit="s"/>
+    </ScalarVariable>
+    <!-- index 136 -->
+    <ScalarVariable name="catenary.element_length.used" valueReference="135" description="Value in force of the parameter named without .used: its own where set, else the line&apos;s or the pantograph&apos;s (per span or support: the largest; a stage the pantograph lacks: 0)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real declaredType="Length" unit="m" displayUnit="mm"/>
+    </ScalarVariable>
+    <!-- index 137 -->
+    <ScalarVariable name="stats.first_span.used" valueReference="136" description="Value in force of the parameter named without .used: its own where set, else the line&apos;s or the pantograph&apos;s (per span or support: the largest; a stage the pantograph lacks: 0)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
+    <!-- index 138 -->
+    <ScalarVariable name="stats.last_span.used" valueReference="137" description="Value in force of the parameter named without .used: its own where set, else the line&apos;s or the pantograph&apos;s (per span or support: the largest; a stage the pantograph lacks: 0)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
+    <!-- index 139 -->
+    <ScalarVariable name="pantograph.masses.used" valueReference="138" description="Value in force of the parameter named without .used: its own where set, else the line&apos;s or the pantograph&apos;s (per span or support: the largest; a stage the pantograph lacks: 0)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Integer/>
+    </ScalarVariable>
+    <!-- index 140 -->
+    <ScalarVariable name="pantograph.m1.used" valueReference="139" description="Value in force of the parameter named without .used: its own where set, else the line&apos;s or the pantograph&apos;s (per span or support: the largest; a stage the pantograph lacks: 0)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real declaredType="Mass" unit="kg"/>
+    </ScalarVariable>
+    <!-- index 141 -->
+    <ScalarVariable name="pantograph.k1.used" valueReference="140" description="Value in force of the parameter named without .used: its own where set, else the line&apos;s or the pantograph&apos;s (per span or support: the largest; a stage the pantograph lacks: 0)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real declaredType="TranslationalStiffness" unit="N/m" displayUnit="kN/mm"/>
+    </ScalarVariable>
+    <!-- index 142 -->
+    <ScalarVariable name="pantograph.c1.used" valueReference="141" description="Value in force of the parameter named without .used: its own where set, else the line&apos;s or the pantograph&apos;s (per span or support: the largest; a stage the pantograph lacks: 0)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real declaredType="TranslationalDamping" unit="N.s/m" displayUnit="kN.s/m"/>
+    </ScalarVariable>
+    <!-- index 143 -->
+    <ScalarVariable name="pantograph.m2.used" valueReference="142" description="Value in force of the parameter named without .used: its own where set, else the line&apos;s or the pantograph&apos;s (per span or support: the largest; a stage the pantograph lacks: 0)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real declaredType="Mass" unit="kg"/>
+    </ScalarVariable>
+    <!-- index 144 -->
+    <ScalarVariable name="pantograph.k2.used" valueReference="143" description="Value in force of the parameter named without .used: its own where set, else the line&apos;s or the pantograph&apos;s (per span or support: the largest; a stage the pantograph lacks: 0)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real declaredType="TranslationalStiffness" unit="N/m" displayUnit="kN/mm"/>
+    </ScalarVariable>
+    <!-- index 145 -->
+    <ScalarVariable name="pantograph.c2.used" valueReference="144" description="Value in force of the parameter named without .used: its own where set, else the line&apos;s or the pantograph&apos;s (per span or support: the largest; a stage the pantograph lacks: 0)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real declaredType="TranslationalDamping" unit="N.s/m" displayUnit="kN.s/m"/>
+    </ScalarVariable>
+    <!-- index 146 -->
+    <ScalarVariable name="pantograph.m3.used" valueReference="145" description="Value in force of the parameter named without .used: its own where set, else the line&apos;s or the pantograph&apos;s (per span or support: the largest; a stage the pantograph lacks: 0)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real declaredType="Mass" unit="kg"/>
+    </ScalarVariable>
+    <!-- index 147 -->
+    <ScalarVariable name="pantograph.k3.used" valueReference="146" description="Value in force of the parameter named without .used: its own where set, else the line&apos;s or the pantograph&apos;s (per span or support: the largest; a stage the pantograph lacks: 0)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real declaredType="TranslationalStiffness" unit="N/m" displayUnit="kN/mm"/>
+    </ScalarVariable>
+    <!-- index 148 -->
+    <ScalarVariable name="pantograph.c3.used" valueReference="147" description="Value in force of the parameter named without .used: its own where set, else the line&apos;s or the pantograph&apos;s (per span or support: the largest; a stage the pantograph lacks: 0)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real declaredType="TranslationalDamping" unit="N.s/m" displayUnit="kN.s/m"/>
+    </ScalarVariable>
+    <!-- index 149 -->
+    <ScalarVariable name="pantograph.static_uplift.used" valueReference="148" description="Value in force of the parameter named without .used: its own where set, else the line&apos;s or the pantograph&apos;s (per span or support: the largest; a stage the pantograph lacks: 0)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real declaredType="Force" unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- index 150 -->
+    <ScalarVariable name="pantograph.aero_coefficient.used" valueReference="149" description="Value in force of the parameter named without .used: its own where set, else the line&apos;s or the pantograph&apos;s (per span or support: the largest; a stage the pantograph lacks: 0)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real declaredType="AerodynamicCoefficient" unit="N.s2/m2"/>
+    </ScalarVariable>
+    <!-- index 151 -->
+    <ScalarVariable name="solver.rho_inf.used" valueReference="150" description="Value in force of the parameter named without .used: its own where set, else the line&apos;s or the pantograph&apos;s (per span or support: the largest; a stage the pantograph lacks: 0)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -648,6 +804,45 @@
       <Unknown index="110"/>
       <Unknown index="111"/>
       <Unknown index="112"/>
+      <Unknown index="113"/>
+      <Unknown index="114"/>
+      <Unknown index="115"/>
+      <Unknown index="116"/>
+      <Unknown index="117"/>
+      <Unknown index="118"/>
+      <Unknown index="119"/>
+      <Unknown index="120"/>
+      <Unknown index="121"/>
+      <Unknown index="122"/>
+      <Unknown index="123"/>
+      <Unknown index="124"/>
+      <Unknown index="125"/>
+      <Unknown index="126"/>
+      <Unknown index="127"/>
+      <Unknown index="128"/>
+      <Unknown index="129"/>
+      <Unknown index="130"/>
+      <Unknown index="131"/>
+      <Unknown index="132"/>
+      <Unknown index="133"/>
+      <Unknown index="134"/>
+      <Unknown index="135"/>
+      <Unknown index="136"/>
+      <Unknown index="137"/>
+      <Unknown index="138"/>
+      <Unknown index="139"/>
+      <Unknown index="140"/>
+      <Unknown index="141"/>
+      <Unknown index="142"/>
+      <Unknown index="143"/>
+      <Unknown index="144"/>
+      <Unknown index="145"/>
+      <Unknown index="146"/>
+      <Unknown index="147"/>
+      <Unknown index="148"/>
+      <Unknown index="149"/>
+      <Unknown index="150"/>
+      <Unknown index="151"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -207,6 +207,8 @@ pub struct Catenary {
     dropper_elongation: Vec<f64>,
     /// Mass and structure stiffness on one pattern, for the residual.
     mk: Pair,
+    /// The anchored coordinates (`mesh.fixed`), whose residual is zero.
+    fixed_dofs: Vec<usize>,
     // State.
     t: f64,
     /// Coordinates, velocities and the integrator's memory.
@@ -289,11 +291,13 @@ impl Catenary {
         let dropper_elongation = (0..mesh.droppers.len()).map(|i| mesh.dropper_geometry(i, &qs).0 - mesh.droppers[i].length).collect();
         let (mass, k_structure) = (ma.build(), ks.build());
         let mk = Pair::new(&mass, &k_structure);
+        let fixed_dofs = (0..n).filter(|&i| mesh.fixed[i]).collect();
         let mut cat = Catenary {
             mass,
             k_structure,
             dropper_elongation,
             mk,
+            fixed_dofs,
             f_structure,
             gravity,
             // A placeholder until `factorise` below.
@@ -503,14 +507,18 @@ impl Catenary {
 
     /// Residual `f_ext − M a − C v − f_int` at the end of the step for the end-of-step
     /// coordinates `q1`, with the end-of-step contact forces `extra` (shape, force),
-    /// into `r`; the slack droppers into `slack`.
-    fn residual(&mut self, r: &mut [f64], extra: &[(Sparse4, f64)]) {
+    /// into `r`; the slack droppers into `slack`. `rates_current`: the end-of-step
+    /// velocities and accelerations for `q1` are in `work[1]`, `work[2]` already
+    /// (the predictor's pass computed them).
+    fn residual(&mut self, r: &mut [f64], extra: &[(Sparse4, f64)], rates_current: bool) {
         let n = self.motion.len();
         let (ra, rb) = self.mesh.rayleigh;
         let [qa, va, aa, dq] = &mut self.work;
         let linear = !self.options.nonlinear;
         // va, aa: velocities and accelerations at n+1.
-        self.motion.end_of_step(self.options.step, &self.q1, va, aa);
+        if !rates_current {
+            self.motion.end_of_step(self.options.step, &self.q1, va, aa);
+        }
         let (q1, g, fs, qs) = (&self.q1[..n], &self.gravity[..n], &self.f_structure[..n], &self.statics.q[..n]);
         let (qa, va, aa, dq, r) = (&mut qa[..n], &mut va[..n], &mut aa[..n], &mut dq[..n], &mut r[..n]);
         // qa: coordinates at n+1; aa becomes the acceleration plus α·va (the
@@ -567,10 +575,8 @@ impl Catenary {
                 r[i] += f * w;
             }
         }
-        for (ri, &fx) in r.iter_mut().zip(&self.mesh.fixed) {
-            if fx {
-                *ri = 0.0;
-            }
+        for &i in &self.fixed_dofs {
+            r[i] = 0.0;
         }
     }
 
@@ -634,7 +640,10 @@ impl Catenary {
         }
         let head_n: Vec<Sparse4> = heads.iter().map(|&(i, ..)| nvs[i].unwrap()).collect();
         // Predictor: constant pseudo-acceleration.
-        self.motion.predict(h, &mut self.q1);
+        {
+            let [_, va, aa, _] = &mut self.work;
+            self.motion.predict_with_rates(h, &mut self.q1, va, aa);
+        }
         let cols = self.contact_columns(&head_n);
         let nh = heads.len();
         // n_aᵀ A₀⁻¹ n_b of the pan-heads.
@@ -657,7 +666,7 @@ impl Catenary {
                 }
             }
             extra.extend(head_n.iter().zip(&lambda).map(|(nv, &l)| (*nv, l)));
-            self.residual(&mut r, &extra);
+            self.residual(&mut r, &extra, iterations == 0);
             // (The first residual needs no norm: a solve follows anyway.)
             let residual_norm = if iterations > 0 { r.iter().fold(0.0f64, |m, v| m.max(v.abs())) } else { f64::INFINITY };
             if iterations > 0 && residual_norm < self.options.force_tolerance {

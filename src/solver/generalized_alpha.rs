@@ -203,6 +203,20 @@ impl Motion {
         }
     }
 
+    /// [`Self::predict`] into `q1` and [`Self::end_of_step`] there into `v1`, `a1`,
+    /// in one pass over the coordinates (the same arithmetic, so the same bits).
+    pub fn predict_with_rates(&self, h: f64, q1: &mut [f64], v1: &mut [f64], a1: &mut [f64]) {
+        let u = self.method.with_step(h);
+        let n = self.q.len();
+        let (q0, v0, a0, ah0) = (&self.q[..n], &self.v[..n], &self.a[..n], &self.ah[..n]);
+        let (q1, v1, a1) = (&mut q1[..n], &mut v1[..n], &mut a1[..n]);
+        for i in 0..n {
+            let q = u.predict(q0[i], v0[i], ah0[i]);
+            let (_, v, a) = u.end_of_step(q, q0[i], v0[i], a0[i], ah0[i]);
+            (q1[i], v1[i], a1[i]) = (q, v, a);
+        }
+    }
+
     /// The end-of-step velocities `v1` and accelerations `a1` of a step `h` that ends
     /// at `q1`: Newmark's update above, affine in `q1`.
     pub fn end_of_step(&self, h: f64, q1: &[f64], v1: &mut [f64], a1: &mut [f64]) {
@@ -307,6 +321,10 @@ mod tests {
         for h in [1e-3, 1.5e-3, 1e-3] {
             let mut q1 = vec![0.0; 2];
             m.predict(h, &mut q1);
+            let (mut qp, mut vp, mut ap, mut v0, mut a0) = (vec![0.0; 2], vec![0.0; 2], vec![0.0; 2], vec![0.0; 2], vec![0.0; 2]);
+            m.predict_with_rates(h, &mut qp, &mut vp, &mut ap);
+            m.end_of_step(h, &q1, &mut v0, &mut a0);
+            assert_eq!((&qp, &vp, &ap), (&q1, &v0, &a0));
             q1[0] += 1e-7;
             let (mut v1, mut a1) = (vec![0.0; 2], vec![0.0; 2]);
             m.end_of_step(h, &q1, &mut v1, &mut a1);
