@@ -138,7 +138,7 @@ impl Pair {
     /// `a` and `b` of the same size, a multiple of [`BLOCK`].
     pub fn new(a: &Matrix, b: &Matrix) -> Pair {
         let n = a.n();
-        assert!(n % BLOCK == 0 && b.n() == n, "a pair of {n} × {n} and {0} × {0} matrices, not in blocks of {BLOCK}", b.n());
+        assert!(n.is_multiple_of(BLOCK) && b.n() == n, "a pair of {n} × {n} and {0} × {0} matrices, not in blocks of {BLOCK}", b.n());
         let rows = n / BLOCK;
         assert!(rows < u32::MAX as usize);
         // Block columns of each block row, then the entries.
@@ -207,8 +207,8 @@ impl Pair {
                 let w: &[f64; BLOCK] = x2[c..c + BLOCK].try_into().unwrap();
                 for k in 0..BLOCK {
                     let (uk, wk) = (s1 * u[k], s2 * w[k]);
-                    for i in 0..BLOCK {
-                        acc[i] += block.a[k][i] * uk + block.b[k][i] * wk;
+                    for ((acc, a), b) in acc.iter_mut().zip(&block.a[k]).zip(&block.b[k]) {
+                        *acc += a * uk + b * wk;
                     }
                 }
             }
