@@ -366,6 +366,10 @@ impl Vehicle {
         let mut dx = DVector::zeros(2 * n + 1);
         let mut qdd = vec![Coords::zeros(); nb];
         for (b, body) in self.bodies.iter().enumerate() {
+            if !self.coordinates[b].iter().any(|c| matches!(c, Coordinate::Free(_))) {
+                // Guided or prescribed throughout: no equations of its own.
+                continue;
+            }
             let m = &motions[b];
             let mass = body.mass_matrix(m);
             let forces = m.generalized(&wrenches[b]) + body.inertia_forces(m);
