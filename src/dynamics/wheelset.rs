@@ -234,16 +234,7 @@ impl CreepModel {
         match (self.fixed_ellipse, unit) {
             (Some(ab), _) => ab,
             (None, Some((a, b, _))) => {
-                let n = n.max(1.0);
-                let mut k = if *root > 0.0 { *root } else { n.cbrt() };
-                for _ in 0..20 {
-                    let step = (k * k * k - n) / (3.0 * k * k);
-                    k -= step;
-                    if step.abs() <= 1e-15 * k {
-                        break;
-                    }
-                }
-                *root = k;
+                let k = cube_root(n.max(1.0), root);
                 (a * k, b * k)
             }
             (None, None) => (0.0, 0.0),
@@ -363,14 +354,31 @@ pub struct WheelsetContactSummary {
     pub sin_roll: f64,
 }
 
+/// n^(1/3) (n > 0) by Newton's iteration k ← k − (k³ − n)/(3k²) from `root`, the
+/// root of a nearby n (a cube root from scratch when `root` is not positive), which
+/// it becomes: along a fixed point N changes little, and two or three Newton steps
+/// cost less than `cbrt` (and far less than `powf`).
+fn cube_root(n: f64, root: &mut f64) -> f64 {
+    let mut k = if *root > 0.0 { *root } else { n.cbrt() };
+    for _ in 0..20 {
+        let step = (k * k * k - n) / (3.0 * k * k);
+        k -= step;
+        if step.abs() <= 1e-15 * k {
+            break;
+        }
+    }
+    *root = k;
+    k
+}
+
 /// The wheelset's equations with fixed parameters and inputs.
 pub struct Wheelset<'a> {
     pub params: &'a Params,
     pub inputs: Inputs,
     /// Where the last track query landed (queries follow the state's s).
     pub cursor: Cell<TrackCursor>,
-    /// The last evaluation: the integrator evaluates each accepted state, and the
-    /// caller's check of that state then needs the same forces.
+    /// The last evaluation (state, derivatives, forces): a repeated evaluation at the
+    /// same state is free, and the last Newton iterate's serves the step's check.
     last: Cell<Option<(State, State, WheelsetForces)>>,
     /// Normal forces of the last rigid evaluation: the fixed point of the next one
     /// starts there (evaluations within a step are at nearby states, and a step starts
@@ -440,6 +448,13 @@ impl Wheelset<'_> {
         };
         self.last.set(out.map(|(dx, f)| (*x, dx, f)));
         out
+    }
+
+    /// The state of the latest successful evaluation and its forces (after a step:
+    /// its last Newton iterate, within the Newton tolerance of the accepted state),
+    /// taken: a second call before the next evaluation gets None.
+    pub fn take_latest(&self) -> Option<(State, WheelsetForces)> {
+        self.last.take().map(|(at, _, f)| (at, f))
     }
 
     /// The constraint contact at the lateral displacement relative to the rails.
@@ -617,13 +632,17 @@ impl Wheelset<'_> {
         let dx = in_plane(vy, acc, wpsi, yaw_acc, omega_dot, v);
         let total_l = left.n * n_l + creep_l;
         let total_r = right.n * n_r + creep_r;
-        let approach = |g: &RigidWheel, n: f64| match g.unit {
-            Some((_, _, d)) if n > 0.0 => d * n.powf(2.0 / 3.0),
+        // Hertz's approach d·N^(2/3) from the cube root of the last pass's load.
+        let approach = |g: &RigidWheel, n: f64, mut root: f64| match g.unit {
+            Some((_, _, d)) if n > 0.0 => {
+                let k = cube_root(n, &mut root);
+                d * k * k
+            }
             _ => 0.0,
         };
-        let wheel_forces = |g: &RigidWheel, c: &Contact, f: CreepForce, n: f64, total: Vector3<f64>, e: (f64, f64)| WheelForces {
+        let wheel_forces = |g: &RigidWheel, c: &Contact, f: CreepForce, n: f64, total: Vector3<f64>, e: (f64, f64), root: f64| WheelForces {
             geometry: g.contact,
-            penetration: approach(g, n),
+            penetration: approach(g, n, root),
             a: e.0,
             b: e.1,
             points: g.points,
@@ -636,8 +655,8 @@ impl Wheelset<'_> {
             vertical: total.z,
         };
         let forces = WheelsetForces {
-            left: wheel_forces(&gl, &left, fl, n_l, total_l, el),
-            right: wheel_forces(&gr, &right, fr, n_r, total_r, er),
+            left: wheel_forces(&gl, &left, fl, n_l, total_l, el, root_l),
+            right: wheel_forces(&gr, &right, fr, n_r, total_r, er, root_r),
             contact: WheelsetContactSummary { sin_roll: sphi },
             acceleration: acc,
         };

@@ -349,8 +349,10 @@ pub struct Wheelset {
     last_inputs: Inputs,
     /// Speed at which the solver's Jacobian was last refreshed on purpose.
     jacobian_speed: f64,
-    /// Forces at the current state for the given inputs (derived, not serialized).
-    forces: Option<(Inputs, WheelsetForces)>,
+    /// The evaluation the outputs come from: its inputs, the state it was made at (the
+    /// step's last Newton iterate, within the Newton tolerance of `x`) and its forces.
+    /// Serialized, so that a restored state reports the same outputs bit for bit.
+    forces: Option<(Inputs, State, WheelsetForces)>,
     y_limit: f64,
     max_step: f64,
     /// ECF: station at which each wheel (left, right) lost contact, and how long a
@@ -506,6 +508,15 @@ impl Wheelset {
 
     /// Whether the model still holds at state `x`; returns the forces there.
     fn check(model: &ws::Wheelset, x: &State, y_limit: f64) -> Result<WheelsetForces, String> {
+        Self::check_state(model, x, y_limit)?;
+        let (_, f) = model.evaluate(x).ok_or("the contact geometry is undefined")?;
+        Self::check_contact(model.params, &f)?;
+        Ok(f)
+    }
+
+    /// Whether state `x` is inside the model's domain: finite, within limit.y, on the
+    /// track and (table contact) inside the constraint contact's range.
+    fn check_state(model: &ws::Wheelset, x: &State, y_limit: f64) -> Result<(), String> {
         let params = model.params;
         if !x.iter().all(|v| v.is_finite()) {
             return Err("the state is not finite".into());
@@ -532,7 +543,12 @@ impl Wheelset {
                 ));
             }
         }
-        let (_, f) = model.evaluate(x).ok_or("the contact geometry is undefined")?;
+        Ok(())
+    }
+
+    /// Whether the contact forces `f` are those of wheels on their rails: no contact
+    /// beyond a flange tip, and (rigid contact) no wheel lifting off.
+    fn check_contact(params: &Params, f: &WheelsetForces) -> Result<(), String> {
         let elastic = matches!(params.contact, ContactModel::Elastic(_));
         if let ContactModel::Elastic(pc) | ContactModel::Table(pc) = &params.contact {
             for (side, w, tip) in [("left", &f.left, pc.flange_tips.0), ("right", &f.right, pc.flange_tips.1)] {
@@ -550,7 +566,7 @@ impl Wheelset {
                 }
             }
         }
-        Ok(f)
+        Ok(())
     }
 }
 
@@ -769,7 +785,7 @@ impl Model for Wheelset {
         self.solver = Integrator::for_contact(&params.contact, method, 1e-4);
         self.last_inputs = inputs;
         self.jacobian_speed = inputs.speed;
-        self.forces = Some((inputs, forces));
+        self.forces = Some((inputs, x, forces));
         self.params = Some(params);
         self.derived_from = Self::parameter_values(values);
         Ok(())
@@ -800,7 +816,15 @@ impl Model for Wheelset {
         let lift = Cell::new(self.lift_start);
         let lift_distance = self.lift_time * inputs.speed.max(ws::MIN_ROLLING_SPEED);
         let outcome = self.solver.advance(&system, &mut x, &mut time, h, &settings, |x: &State| {
-            let f = Self::check(&system, x, y_limit)?;
+            // The contact is checked with the step's last evaluation, at its last Newton
+            // iterate (within the Newton tolerance of x): evaluating x again would cost
+            // a fifth of the step.
+            Self::check_state(&system, x, y_limit)?;
+            let (at, f) = match system.take_latest() {
+                Some(latest) => latest,
+                None => (*x, system.evaluate(x).ok_or("the contact geometry is undefined")?.1),
+            };
+            Self::check_contact(params, &f)?;
             // A wheel in the air (ECF) is a derailment once it has flown for longer
             // than a wheel takes to bounce back: limit.lift_time.
             let mut starts = lift.get();
@@ -818,12 +842,12 @@ impl Model for Wheelset {
                 }
             }
             lift.set(starts);
-            last.set(Some(f));
+            last.set(Some((at, f)));
             Ok(())
         });
         self.lift_start = lift.get();
-        // The forces of the last accepted state are the outputs' (when it was reached).
-        self.forces = if outcome.is_ok() { last.take().map(|f| (inputs, f)) } else { None };
+        // The last accepted state's evaluation gives the outputs (when it was reached).
+        self.forces = if outcome.is_ok() { last.take().map(|(at, f)| (inputs, at, f)) } else { None };
         self.x = x;
         super::step_outcome(outcome, time)
     }
@@ -853,9 +877,11 @@ impl Model for Wheelset {
         values.set_real(V::PosY, centre.y);
         values.set_real(V::PosZ, centre.z);
         let inputs = Self::inputs(values);
-        let forces = match self.forces {
-            Some((i, f)) if same_forces(&i, &inputs) => Some(f),
-            _ => ws::Wheelset::new(params, inputs).evaluate(x).map(|(_, f)| f),
+        // With the step's inputs its evaluation; with others one at the same state, so
+        // that an output changes with an input only where it depends on it.
+        let forces = match &self.forces {
+            Some((i, _, f)) if same_forces(i, &inputs) => Some(*f),
+            last => ws::Wheelset::new(params, inputs).evaluate(last.as_ref().map_or(x, |(_, at, _)| at)).map(|(_, f)| f),
         };
         if let Some(f) = forces {
             values.set_real(V::OutRoll, f.contact.sin_roll.asin());
@@ -878,8 +904,9 @@ impl Model for Wheelset {
         // The forces of the communication point: the outputs are theirs, and the load
         // fixed point that produced them started from the step's earlier evaluations.
         w.bool(self.forces.is_some());
-        let (i, f) = self.forces.unwrap_or_default();
+        let (i, at, f) = self.forces.unwrap_or_default();
         w.f64s(&[i.speed, i.torque, i.alignment, f.contact.sin_roll, f.acceleration]);
+        w.f64s(at.as_slice());
         for wf in [&f.left, &f.right] {
             w.f64s(&wheel_forces_to_array(wf));
         }
@@ -909,12 +936,14 @@ impl Model for Wheelset {
         let has_forces = r.bool()?;
         let mut head = [0.0; 5];
         r.f64s_into(&mut head)?;
+        let mut at = [0.0; N_STATES];
+        r.f64s_into(&mut at)?;
         let mut wheels = [[0.0; WHEEL_FORCE_VALUES]; 2];
         for wf in wheels.iter_mut() {
             r.f64s_into(wf)?;
         }
         let finite = |v: &[f64]| v.iter().all(|x| x.is_finite());
-        if !(finite(&i) && finite(&head) && wheels.iter().all(|w| finite(w))) {
+        if !(finite(&i) && finite(&head) && finite(&at) && wheels.iter().all(|w| finite(w))) {
             return Err("the FMU state holds inputs or forces that are not finite".into());
         }
         self.forces = has_forces.then(|| {
@@ -925,7 +954,7 @@ impl Model for Wheelset {
                 contact: ws::WheelsetContactSummary { sin_roll: head[3] },
                 acceleration: head[4],
             };
-            (inputs, forces)
+            (inputs, State::from(at), forces)
         });
         self.y_limit = values.real(V::LimitY);
         self.max_step = values.real(V::MaxStep);
