@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Wheelset" guid="{3a9c2241-0d63-9ef7-257f-273eb63bdd44}" description="Single railway wheelset on track with a primary suspension to a frame running at the prescribed speed: hunting, stability and curving (conical wheels, knife-edge rails, Kalker creep)" author="railfmu" version="0.1.0" generationTool="railfmu 0.1.0" generationDateAndTime="2026-12-22T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Wheelset" guid="{0532a916-b9e0-30f2-4dd8-71e2bfd51992}" description="Single railway wheelset on track with a primary suspension to a frame running at the prescribed speed: hunting, stability and curving (conical wheels, knife-edge rails, Kalker creep)" author="railfmu" version="0.1.0" generationTool="railfmu 0.1.0" generationDateAndTime="2026-12-22T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Wheelset" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -491,7 +491,7 @@
       <Real declaredType="Time" unit="s" min="0.0001" max="10" start="0.05"/>
     </ScalarVariable>
     <!-- index 92 -->
-    <ScalarVariable name="solver.method" valueReference="91" description="Implicit integrator: TR-BDF2 (two stages per step, L-stable; the faster here, where an evaluation costs little against a step&apos;s bookkeeping) or BDF2 (variable-step, one implicit stage per step)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="solver.method" valueReference="91" description="Implicit integrator: TR-BDF2 (two stages per step, L-stable) or BDF2 (variable-step, one implicit stage per step)" causality="parameter" variability="fixed" initial="exact">
       <String start="TR-BDF2"/>
     </ScalarVariable>
   </ModelVariables>

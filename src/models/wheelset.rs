@@ -323,7 +323,12 @@ fn variables() -> Vec<Variable> {
             .min(1e-4)
             .max(10.0),
     );
-    vars.push(text(SolverMethod, "solver.method", "TR-BDF2", "Implicit integrator: TR-BDF2 (two stages per step, L-stable; the faster here, where an evaluation costs little against a step's bookkeeping) or BDF2 (variable-step, one implicit stage per step)"));
+    vars.push(text(
+        SolverMethod,
+        "solver.method",
+        "TR-BDF2",
+        "Implicit integrator: TR-BDF2 (two stages per step, L-stable) or BDF2 (variable-step, one implicit stage per step)",
+    ));
     // Outputs that at t = 0 are set from exactly these parameters.
     for v in vars.iter_mut() {
         match v.value_reference {
