@@ -38,10 +38,26 @@ fn target() -> PathBuf {
     std::env::var_os("CARGO_TARGET_DIR").map(PathBuf::from).map(|t| root().join(t)).unwrap_or_else(|| root().join("target"))
 }
 
-fn fmu() -> Result<(), String> {
-    run(cargo().args(["build", "--release", "-p", "railfmu", "--lib", "--bin", "railfmu"]))?;
-    let release = target().join("release");
-    run(Command::new(release.join("railfmu")).args(["package", "--binary"]).arg(release.join("librailfmu.so")).arg("--out").arg(target().join("fmu")))
+/// The target of the FMU binaries: glibc 2.17, the manylinux2014 baseline, so that
+/// they load on RHEL 7/8, Ubuntu 18.04 and later (linked against the host's glibc they
+/// would need its version, 2.35 here through `hypot`).
+const FMU_TRIPLE: &str = "x86_64-unknown-linux-gnu";
+const FMU_GLIBC: &str = "2.17";
+
+/// Builds the FMU binary with cargo-zigbuild (Zig links against the glibc stubs of
+/// FMU_GLIBC; both come pinned from PyPI into the virtual environment), the packager,
+/// and packages the FMUs into target/fmu.
+fn fmu(python: &Path) -> Result<(), String> {
+    let bin = python.parent().expect("the venv's bin folder");
+    let host_path = std::env::var_os("PATH").unwrap_or_default();
+    let path = std::env::join_paths(std::iter::once(bin.to_path_buf()).chain(std::env::split_paths(&host_path))).map_err(|e| e.to_string())?;
+    run(Command::new(bin.join("cargo-zigbuild"))
+        .args(["zigbuild", "--release", "-p", "railfmu", "--lib", "--target", &format!("{FMU_TRIPLE}.{FMU_GLIBC}")])
+        .env("PATH", path)
+        .env("CARGO_ZIGBUILD_PYTHON_PATH", python))?;
+    run(cargo().args(["build", "--release", "-p", "railfmu", "--bin", "railfmu"]))?;
+    let library = target().join(FMU_TRIPLE).join("release/librailfmu.so");
+    run(Command::new(target().join("release/railfmu")).args(["package", "--binary"]).arg(library).arg("--out").arg(target().join("fmu")))
 }
 
 /// The Python virtual environment, made from the pinned requirements when missing or
@@ -119,11 +135,11 @@ fn valgrind() -> Result<(), String> {
 fn main() -> ExitCode {
     let args: Vec<String> = std::env::args().skip(1).collect();
     let result = match args.first().map(String::as_str) {
-        Some("fmu") => fmu(),
+        Some("fmu") => venv().and_then(|py| fmu(&py)),
         Some("model-description") => {
             run(cargo().args(["run", "--release", "-p", "railfmu", "--bin", "railfmu", "--", "model-description", "--write", "modelDescription"]))
         }
-        Some("demo") => fmu().and_then(|_| venv()).and_then(|py| {
+        Some("demo") => venv().and_then(|py| fmu(&py).map(|_| py)).and_then(|py| {
             // The wheelset demo clears the folder first; the others add to it.
             [("examples/demo.py", "Wheelset"), ("examples/pantograph_demo.py", "PantographCatenary"), ("examples/vehicle_demo.py", "RailVehicle")]
                 .iter()
@@ -147,11 +163,12 @@ fn main() -> ExitCode {
             .and_then(|_| run(cargo().args(["fmt", "--all", "--check"])))
             .and_then(|_| run(cargo().args(["clippy", "--workspace", "--all-targets", "--", "-D", "warnings"])))
             .and_then(|_| run(cargo().args(["test", "--workspace"])))
-            .and_then(|_| fmu())
-            .and_then(|_| valgrind())
             .and_then(|_| venv())
+            .and_then(|py| fmu(&py).map(|_| py))
+            .and_then(|py| valgrind().map(|_| py))
             .and_then(|py| run(Command::new(py).args(["-m", "pytest", "tests/python", "-q"]).args(&args[1..]).env("RAILFMU_FMU_DIR", target().join("fmu")))),
-        Some("bench") => fmu()
+        Some("bench") => venv()
+            .and_then(|py| fmu(&py))
             .and_then(|_| run(cargo().args(["bench", "--bench", "fmu_step"])))
             .and_then(|_| run(cargo().args(["bench", "--bench", "track"])))
             .and_then(|_| run(cargo().args(["bench", "--bench", "contact"])))
