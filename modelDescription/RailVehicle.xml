@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="RailVehicle" guid="{dba8c30f-f83c-ae4a-216c-2f0575576bd1}" description="Full railway vehicle (carbody, bogies, wheelsets, suspensions from a vehicle file; Manchester benchmark vehicle 1 by default) on real wheel/rail profiles, in trajectory coordinates by the embedding technique (Shabana)" author="railfmu" version="0.1.0" generationTool="railfmu 0.1.0" generationDateAndTime="2026-12-22T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="RailVehicle" guid="{79c162da-f45f-e171-839e-1e8e0111b818}" description="Full railway vehicle (carbody, bogies, wheelsets, suspensions from a vehicle file; Manchester benchmark vehicle 1 by default) on real wheel/rail profiles, in trajectory coordinates by the embedding technique (Shabana)" author="railfmu" version="0.1.0" generationTool="railfmu 0.1.0" generationDateAndTime="2026-12-22T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="RailVehicle" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -229,7 +229,7 @@
       <Real declaredType="Length" unit="m" displayUnit="mm" min="-0.3" max="0.3" start="0"/>
     </ScalarVariable>
     <!-- index 33 -->
-    <ScalarVariable name="track.irregularities" valueReference="32" description="Track irregularities: a CSV file s,alignment,vertical,cross_level,gauge (absolute or in the resources), or a spectrum FRA1..FRA6, ERRI-low, ERRI-high with options :seed=N:lmin=L:lmax=L [m]; alignment, vertical and cross level act on the wheelsets" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="track.irregularities" valueReference="32" description="Track irregularities: a CSV file s,alignment,vertical,cross_level,gauge (absolute or in the resources), or a spectrum FRA1..FRA6, ERRI-low, ERRI-high with options :seed=N:lmin=L:lmax=L:runin=L [m] (a synthetic record fades in over runin, default 50 m, from the leading wheelset&apos;s start); alignment, vertical and cross level act on the wheelsets" causality="parameter" variability="fixed" initial="exact">
       <String start=""/>
     </ScalarVariable>
     <!-- index 34 -->

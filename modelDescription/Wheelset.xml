@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="Wheelset" guid="{0532a916-b9e0-30f2-4dd8-71e2bfd51992}" description="Single railway wheelset on track with a primary suspension to a frame running at the prescribed speed: hunting, stability and curving (conical wheels, knife-edge rails, Kalker creep)" author="railfmu" version="0.1.0" generationTool="railfmu 0.1.0" generationDateAndTime="2026-12-22T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="Wheelset" guid="{95e1f1cf-6f37-fb04-6dac-3699f11cabf1}" description="Single railway wheelset on track with a primary suspension to a frame running at the prescribed speed: hunting, stability and curving (conical wheels, knife-edge rails, Kalker creep)" author="railfmu" version="0.1.0" generationTool="railfmu 0.1.0" generationDateAndTime="2026-12-22T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="Wheelset" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -407,7 +407,7 @@
       <Real declaredType="Length" unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- index 71 -->
-    <ScalarVariable name="track.irregularities" valueReference="70" description="Track irregularities: a CSV file s,alignment,vertical,cross_level,gauge (absolute or in the resources), or a spectrum FRA1..FRA6, ERRI-low, ERRI-high with options :seed=N:lmin=L:lmax=L [m]; alignment and cross level act on this model, and the input track.irregularity.lateral adds to the alignment" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="track.irregularities" valueReference="70" description="Track irregularities: a CSV file s,alignment,vertical,cross_level,gauge (absolute or in the resources), or a spectrum FRA1..FRA6, ERRI-low, ERRI-high with options :seed=N:lmin=L:lmax=L:runin=L [m] (a synthetic record fades in over runin, default 50 m, from the leading wheelset&apos;s start); alignment and cross level act on this model, and the input track.irregularity.lateral adds to the alignment" causality="parameter" variability="fixed" initial="exact">
       <String start=""/>
     </ScalarVariable>
     <!-- index 72 -->

@@ -211,7 +211,7 @@ fn declare() -> (Vec<Variable>, Refs) {
     r.track_file = d.add(text("track.file", "", "Track layout file (CSV s,curvature,superelevation,grade): an absolute path or a file in the FMU's resources; when set, track.radius and track.superelevation are ignored"));
     r.track_radius = d.add(par("track.radius", 0.0, Q::Length, "Curve radius, positive for a left-hand curve; 0 is tangent track"));
     r.superelevation = d.add(|vr| par("track.superelevation", 0.0, Q::Length, "Height of the right rail over the left rail")(vr).min(-0.3).max(0.3));
-    r.irregularities = d.add(text("track.irregularities", "", "Track irregularities: a CSV file s,alignment,vertical,cross_level,gauge (absolute or in the resources), or a spectrum FRA1..FRA6, ERRI-low, ERRI-high with options :seed=N:lmin=L:lmax=L [m]; alignment, vertical and cross level act on the wheelsets"));
+    r.irregularities = d.add(text("track.irregularities", "", "Track irregularities: a CSV file s,alignment,vertical,cross_level,gauge (absolute or in the resources), or a spectrum FRA1..FRA6, ERRI-low, ERRI-high with options :seed=N:lmin=L:lmax=L:runin=L [m] (a synthetic record fades in over runin, default 50 m, from the leading wheelset's start); alignment, vertical and cross level act on the wheelsets"));
     r.wheel_profile = d.add(text(
         "wheel.profile",
         "",
@@ -666,10 +666,7 @@ impl RailVehicle {
             Track::Layout(t) => t.range().1,
             Track::Uniform(_) => UNIFORM_TRACK_LENGTH,
         };
-        let irregularities = match Source::parse(values.string(r.irregularities))? {
-            Source::None => None,
-            s => Some(Arc::new(s.load(Some(resources), length).map_err(|e| format!("track.irregularities: {e}"))?)),
-        };
+        let irregularities = Source::parse(values.string(r.irregularities))?;
         let options = Options {
             contact: Some(c),
             law: Law::parse(values.string(r.creep_law)).map_err(|e| format!("creep.law: {e}"))?,
@@ -678,12 +675,20 @@ impl RailVehicle {
             material: Material { young: values.real(r.young), poisson: values.real(r.poisson) },
             limit_y: values.real(r.limit_y),
             track,
-            irregularities,
             rail_distance,
             ..Options::default()
         };
         let base = path.parent().unwrap_or(resources);
         let mut vehicle = setup::build(&file, base, &options).map_err(|e| format!("vehicle.file {}: {e}", path.display()))?;
+        if irregularities != Source::None {
+            // A synthetic record's run-in begins where the leading wheelset starts.
+            let lead = vehicle.wheelsets.iter().map(|w| vehicle.bodies[w.body].x).fold(f64::NEG_INFINITY, f64::max);
+            let record = irregularities.load(Some(resources), length, values.real(r.init_s) + lead).map_err(|e| format!("track.irregularities: {e}"))?;
+            let record = Some(Arc::new(record));
+            for w in &mut vehicle.wheelsets {
+                w.irregularities = record.clone();
+            }
+        }
         if vehicle.wheelsets.len() > WHEELSETS {
             return Err(format!("vehicle.file {}: {} wheelsets, the RailVehicle FMU reports at most {WHEELSETS}", path.display(), vehicle.wheelsets.len()));
         }

@@ -288,7 +288,7 @@ fn variables() -> Vec<Variable> {
     vars.push(
         Variable::string(TrackIrregularities, "track.irregularities", "")
             .parameter()
-            .describe("Track irregularities: a CSV file s,alignment,vertical,cross_level,gauge (absolute or in the resources), or a spectrum FRA1..FRA6, ERRI-low, ERRI-high with options :seed=N:lmin=L:lmax=L [m]; alignment and cross level act on this model, and the input track.irregularity.lateral adds to the alignment"),
+            .describe("Track irregularities: a CSV file s,alignment,vertical,cross_level,gauge (absolute or in the resources), or a spectrum FRA1..FRA6, ERRI-low, ERRI-high with options :seed=N:lmin=L:lmax=L:runin=L [m] (a synthetic record fades in over runin, default 50 m, from the leading wheelset's start); alignment and cross level act on this model, and the input track.irregularity.lateral adds to the alignment"),
     );
     let text = |v: V, name: &'static str, start: &str, d: &'static str| Variable::string(v, name, start).parameter().describe(d);
     vars.push(text(WheelProfile, "wheel.profile", "conical", "Wheel profile: 'conical' (cones of wheel.conicity on knife-edge rails, closed form), a built-in profile (S1002, conical:<gamma>) or a profile file (SIMPACK .prw, MiniProf .whl, two-column y,z in mm), absolute or in the FMU's resources"));
@@ -468,7 +468,8 @@ impl Wheelset {
         let source = Source::parse(values.string(V::TrackIrregularities))?;
         let irregularities = match source {
             Source::None => None,
-            s => Some(Arc::new(s.load(Some(resources), length).map_err(|e| format!("track.irregularities: {e}"))?)),
+            // The wheelset starts at s = 0: the run-in of a synthetic record begins there.
+            s => Some(Arc::new(s.load(Some(resources), length, 0.0).map_err(|e| format!("track.irregularities: {e}"))?)),
         };
         let params = Params {
             contact,

@@ -120,6 +120,16 @@
 //! default a period of 8.192 km, 131072 samples, 4 MB, about 10 ms to generate in a
 //! release build); a query is O(1) at any s. At most 2²² samples.
 //!
+//! **Run-in.** A synthetic record starts where the model's leading wheelset starts
+//! (the RailVehicle's at `init.s` plus its offset, the Wheelset's at s = 0): ideal track
+//! up to there, then the record faded in over the spec's `runin` (default 50 m) by the
+//! C2 smoothstep window of [`Irregularities::faded_in`]. The vehicle starts in its
+//! static equilibrium on ideal track and meets the full amplitude after the run-in;
+//! placed at full amplitude instead (`runin=0`), its wheelsets would start several
+//! millimetres off their equilibria on the rougher classes, some in flange contact
+//! (FRA4 at 30 m/s left the Manchester vehicle's trailing wheelsets unloaded on their
+//! flanges at t = 0). Statistics of a run belong to the stretch after the run-in.
+//!
 //! # The FMU parameter
 //!
 //! `track.irregularities` ([`Source::parse`]): empty or `none` for none, a name ending
@@ -237,6 +247,38 @@ pub struct Irregularities {
     /// The segment of the last query (a hint: sequential queries cost O(1)). Atomic,
     /// so that one record can be shared between threads and FMU states.
     cursor: AtomicUsize,
+    /// The run-in: ideal track up to a station, then the record faded in (see
+    /// [`Irregularities::faded_in`]); None: the record everywhere.
+    fade: Option<Fade>,
+}
+
+/// A run-in of a record: zero up to `start`, the record times the quintic smoothstep
+/// w(t) = 10t³ − 15t⁴ + 6t⁵, t = (s − start)/length, over the next `length` \[m\],
+/// the record beyond. The window has w′ = w″ = 0 at both ends, so the faded record
+/// stays C2 like its spline: the rails gain no kink and no jump of curvature there.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct Fade {
+    start: f64,
+    length: f64,
+}
+
+impl Fade {
+    /// w, dw/ds and d²w/ds² at s.
+    fn window(&self, s: f64) -> (f64, f64, f64) {
+        let t = (s - self.start) / self.length;
+        if t >= 1.0 {
+            (1.0, 0.0, 0.0)
+        } else if t > 0.0 {
+            let l = self.length;
+            let w = t * t * t * (10.0 + t * (-15.0 + 6.0 * t));
+            let dw = 30.0 * t * t * (1.0 - t) * (1.0 - t) / l;
+            let ddw = 60.0 * t * (1.0 - t) * (1.0 - 2.0 * t) / (l * l);
+            (w, dw, ddw)
+        } else {
+            // Also for NaN: no irregularity rather than a NaN one.
+            (0.0, 0.0, 0.0)
+        }
+    }
 }
 
 /// The moments (second derivatives at the samples) of the C2 cubic spline through the
@@ -300,6 +342,7 @@ impl Clone for Irregularities {
             values: self.values.clone(),
             moments: self.moments.clone(),
             cursor: AtomicUsize::new(self.cursor.load(Ordering::Relaxed)),
+            fade: self.fade,
         }
     }
 }
@@ -307,7 +350,7 @@ impl Clone for Irregularities {
 impl PartialEq for Irregularities {
     /// Equal data; the cursor is only a search hint.
     fn eq(&self, other: &Self) -> bool {
-        self.grid == other.grid && self.values == other.values
+        self.grid == other.grid && self.values == other.values && self.fade == other.fade
     }
 }
 
@@ -448,7 +491,18 @@ impl Irregularities {
 
     /// A record of samples on a grid; its spline's moments are made on first use.
     fn with_moments(grid: Grid, values: Vec<[f64; 4]>) -> Self {
-        Irregularities { grid, values, moments: std::sync::OnceLock::new(), cursor: AtomicUsize::new(0) }
+        Irregularities { grid, values, moments: std::sync::OnceLock::new(), cursor: AtomicUsize::new(0), fade: None }
+    }
+
+    /// The record with a run-in: ideal track (zero) up to station `start`, then faded in
+    /// over `length` \[m\] by a C2 window ([`Fade`]), the record itself beyond. A
+    /// vehicle placed behind `start` starts on ideal track, in its static equilibrium,
+    /// and meets the irregularities' full amplitude only after the run-in, as in a
+    /// test run that enters the measured section from good track. `length` ≤ 0 (or
+    /// not finite) leaves the record as it is.
+    pub fn faded_in(mut self, start: f64, length: f64) -> Self {
+        self.fade = (length > 0.0 && length.is_finite() && start.is_finite()).then_some(Fade { start, length });
+        self
     }
 
     /// The spline's moments (see [`spline_moments`]).
@@ -463,10 +517,23 @@ impl Irregularities {
     /// the accelerations of the vehicle's constraint contact, which need the rails'
     /// curvature, stay continuous in time.
     pub fn sample_smooth(&self, s: f64) -> (Irregularity, Irregularity, Irregularity) {
+        let (value, rate, curvature) = self.spline(s);
+        let Some(fade) = &self.fade else {
+            return (Irregularity::from_array(value), Irregularity::from_array(rate), Irregularity::from_array(curvature));
+        };
+        // The product rule: (wq)′ = w′q + wq′, (wq)″ = w″q + 2w′q′ + wq″.
+        let (w, dw, ddw) = fade.window(s);
+        let v = std::array::from_fn(|c| w * value[c]);
+        let r = std::array::from_fn(|c| dw * value[c] + w * rate[c]);
+        let k = std::array::from_fn(|c| ddw * value[c] + 2.0 * dw * rate[c] + w * curvature[c]);
+        (Irregularity::from_array(v), Irregularity::from_array(r), Irregularity::from_array(k))
+    }
+
+    /// The spline's value, rate and second derivative at s, before the run-in's window.
+    fn spline(&self, s: f64) -> ([f64; 4], [f64; 4], [f64; 4]) {
         let (i, j, t, inv_h) = self.locate(s);
         if inv_h == 0.0 {
-            let zero = Irregularity::default();
-            return (Irregularity::from_array(self.values[i]), zero, zero);
+            return (self.values[i], [0.0; 4], [0.0; 4]);
         }
         let h = 1.0 / inv_h;
         let moments = self.moments();
@@ -475,7 +542,7 @@ impl Irregularities {
         let value = std::array::from_fn(|c| a * y0[c] + b * y1[c] + ((a * a * a - a) * m0[c] + (b * b * b - b) * m1[c]) * h * h / 6.0);
         let rate = std::array::from_fn(|c| (y1[c] - y0[c]) * inv_h - ((3.0 * a * a - 1.0) * m0[c] - (3.0 * b * b - 1.0) * m1[c]) * h / 6.0);
         let curvature = std::array::from_fn(|c| a * m0[c] + b * m1[c]);
-        (Irregularity::from_array(value), Irregularity::from_array(rate), Irregularity::from_array(curvature))
+        (value, rate, curvature)
     }
 
     /// The irregularities at station s.
@@ -488,9 +555,16 @@ impl Irregularities {
     pub fn sample(&self, s: f64) -> (Irregularity, Irregularity) {
         let (i, j, t, inv_h) = self.locate(s);
         let (a, b) = (&self.values[i], &self.values[j]);
-        let value = std::array::from_fn(|k| a[k] + t * (b[k] - a[k]));
-        let rate = std::array::from_fn(|k| (b[k] - a[k]) * inv_h);
-        (Irregularity::from_array(value), Irregularity::from_array(rate))
+        let value: [f64; 4] = std::array::from_fn(|k| a[k] + t * (b[k] - a[k]));
+        let rate: [f64; 4] = std::array::from_fn(|k| (b[k] - a[k]) * inv_h);
+        let (w, dw) = self.fade.map_or((1.0, 0.0), |f| {
+            let (w, dw, _) = f.window(s);
+            (w, dw)
+        });
+        if w == 1.0 && dw == 0.0 {
+            return (Irregularity::from_array(value), Irregularity::from_array(rate));
+        }
+        (Irregularity::from_array(value.map(|v| w * v)), Irregularity::from_array(std::array::from_fn(|k| dw * value[k] + w * rate[k])))
     }
 }
 
@@ -636,17 +710,24 @@ impl Spectrum {
 pub const DEFAULT_LAMBDA_MIN: f64 = 1.0;
 pub const DEFAULT_LAMBDA_MAX: f64 = 120.0;
 pub const DEFAULT_SEED: u64 = 0;
+/// Default run-in of a synthetic record \[m\] (see [`Irregularities::faded_in`]):
+/// long enough that the window's slope, at most 1.9/L, adds little to the record's
+/// own (the shortest wavelengths' rates are of order 2πσ/λ_min), and that a vehicle
+/// at 30 m/s meets the full amplitude after 1.7 s.
+pub const DEFAULT_RUN_IN: f64 = 50.0;
 /// Samples per shortest wavelength (linear interpolation then loses at most 1.9 % of
 /// the amplitude at λ_min, midway between samples).
 const SAMPLES_PER_LAMBDA_MIN: f64 = 16.0;
 /// Least number of harmonics in the lowest octave (and in the band).
 const MIN_HARMONICS: f64 = 64.0;
+/// Longest run-in \[m\].
+const MAX_RUN_IN: f64 = 10_000.0;
 /// Largest synthetic record (samples; 32 bytes each).
 const MAX_SAMPLES: usize = 1 << 22;
 /// Largest irregularity record file read [bytes]: 100 km sampled every 0.25 m.
 pub const MAX_FILE_BYTES: u64 = 64 << 20;
 
-/// A synthetic irregularity: spectrum, seed and wavelength band.
+/// A synthetic irregularity: spectrum, seed, wavelength band and run-in.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Synthetic {
     pub spectrum: Spectrum,
@@ -654,13 +735,17 @@ pub struct Synthetic {
     /// Shortest and longest wavelength \[m\].
     pub lambda_min: f64,
     pub lambda_max: f64,
+    /// Length over which the record fades in from ideal track \[m\], from the station
+    /// the model starts at ([`Source::load`]); 0: the full record from the start.
+    pub run_in: f64,
 }
 
 impl Synthetic {
     /// Parses `NAME[:key=value]...`: NAME is `FRA1` … `FRA6`, `ERRI-low` or
     /// `ERRI-high` (any case); keys `seed` (unsigned integer, default 0), `lmin` and
-    /// `lmax` (the wavelength band in m, default 1 and 120, 0 < lmin < lmax). Examples:
-    /// `FRA4:seed=7`, `FRA6:seed=1:lmin=1:lmax=120`, `ERRI-low:seed=3`, `ERRI-high`.
+    /// `lmax` (the wavelength band in m, default 1 and 120, 0 < lmin < lmax), `runin`
+    /// (the run-in in m, default [`DEFAULT_RUN_IN`], 0 for none). Examples:
+    /// `FRA4:seed=7`, `FRA6:seed=1:lmin=1:lmax=120`, `ERRI-low:seed=3:runin=0`, `ERRI-high`.
     /// Errors quote the parameter text.
     pub fn parse(text: &str) -> Result<Self, String> {
         let err = |what: String| format!("{PARAMETER} = '{text}': {what}");
@@ -670,7 +755,7 @@ impl Synthetic {
             .into_iter()
             .find(|s| s.name().eq_ignore_ascii_case(name))
             .ok_or_else(|| err(format!("unknown spectrum '{name}' (expected FRA1 … FRA6, ERRI-low, ERRI-high, or the name of a .csv file)")))?;
-        let mut spec = Synthetic { spectrum, seed: DEFAULT_SEED, lambda_min: DEFAULT_LAMBDA_MIN, lambda_max: DEFAULT_LAMBDA_MAX };
+        let mut spec = Synthetic { spectrum, seed: DEFAULT_SEED, lambda_min: DEFAULT_LAMBDA_MIN, lambda_max: DEFAULT_LAMBDA_MAX, run_in: DEFAULT_RUN_IN };
         let mut seen: Vec<String> = Vec::new();
         for part in parts {
             let (key, value) = part.split_once('=').ok_or_else(|| err(format!("option '{part}' is not key=value")))?;
@@ -686,7 +771,13 @@ impl Synthetic {
                 "seed" => spec.seed = value.parse().map_err(|_| err(format!("seed = '{value}' is not an unsigned integer")))?,
                 "lmin" => spec.lambda_min = length(value)?,
                 "lmax" => spec.lambda_max = length(value)?,
-                _ => return Err(err(format!("unknown option '{key}' (expected seed, lmin, lmax)"))),
+                "runin" => {
+                    spec.run_in = match value.parse::<f64>() {
+                        Ok(x) if (0.0..=MAX_RUN_IN).contains(&x) => x,
+                        _ => return Err(err(format!("runin = '{value}' is not a length from 0 to {MAX_RUN_IN} m"))),
+                    }
+                }
+                _ => return Err(err(format!("unknown option '{key}' (expected seed, lmin, lmax, runin)"))),
             }
             seen.push(key);
         }
@@ -787,15 +878,18 @@ impl Source {
     }
 
     /// The record: a relative file name is looked up in `base` (e.g. the FMU's
-    /// resources folder); a synthetic record covers at least `length` \[m\].
-    pub fn load(&self, base: Option<&Path>, length: f64) -> Result<Irregularities, String> {
+    /// resources folder); a synthetic record covers at least `length` \[m\] and fades
+    /// in over its run-in from station `start` (where the model's leading wheelset
+    /// starts: every wheelset starts on ideal track). A measured record is taken as it
+    /// is, from its first row.
+    pub fn load(&self, base: Option<&Path>, length: f64, start: f64) -> Result<Irregularities, String> {
         match self {
             Source::None => Ok(Irregularities::none()),
             Source::File(p) => Irregularities::read_csv(&match base {
                 Some(b) if p.is_relative() => b.join(p),
                 _ => p.clone(),
             }),
-            Source::Synthetic(s) => s.generate(length),
+            Source::Synthetic(s) => Ok(s.generate(length)?.faded_in(start, s.run_in)),
         }
     }
 }
@@ -1196,7 +1290,7 @@ mod tests {
         // issue asks for 10 %; over an exact period only the interpolation's loss at
         // the short-wave end remains (under 2 %), so 3 % is required.
         for spectrum in Spectrum::ALL {
-            let syn = Synthetic { spectrum, seed: 11, lambda_min: 1.0, lambda_max: 120.0 };
+            let syn = Synthetic { spectrum, seed: 11, lambda_min: 1.0, lambda_max: 120.0, run_in: 0.0 };
             let rec = syn.generate(0.0).unwrap();
             let period = rec.period().unwrap();
             let h = 0.25;
@@ -1224,7 +1318,7 @@ mod tests {
             let mut sum = vec![[0.0; 4]; bands.len()];
             let mut count = 0.0;
             for seed in 100..108 {
-                let rec = Synthetic { spectrum, seed, lambda_min: 1.0, lambda_max: 120.0 }.generate(0.0).unwrap();
+                let rec = Synthetic { spectrum, seed, lambda_min: 1.0, lambda_max: 120.0, run_in: 0.0 }.generate(0.0).unwrap();
                 let h = 0.25;
                 let n = (rec.period().unwrap() / h) as usize / 2;
                 for start in [0, n / 2, n] {
@@ -1250,7 +1344,7 @@ mod tests {
     #[test]
     fn record_variance_is_the_band_power() {
         for spectrum in [Spectrum::Fra1, Spectrum::Fra6, Spectrum::ErriLow] {
-            let syn = Synthetic { spectrum, seed: 5, lambda_min: 2.0, lambda_max: 60.0 };
+            let syn = Synthetic { spectrum, seed: 5, lambda_min: 2.0, lambda_max: 60.0, run_in: 0.0 };
             let rec = syn.generate(5000.0).unwrap();
             assert!(rec.period().unwrap() >= 5000.0);
             for q in Quantity::ALL {
@@ -1328,12 +1422,12 @@ mod tests {
     #[test]
     fn spec_strings_parse_with_defaults() {
         let s = Synthetic::parse("FRA4:seed=7").unwrap();
-        assert_eq!(s, Synthetic { spectrum: Spectrum::Fra4, seed: 7, lambda_min: DEFAULT_LAMBDA_MIN, lambda_max: DEFAULT_LAMBDA_MAX });
+        assert_eq!(s, Synthetic { spectrum: Spectrum::Fra4, seed: 7, lambda_min: DEFAULT_LAMBDA_MIN, lambda_max: DEFAULT_LAMBDA_MAX, run_in: DEFAULT_RUN_IN });
         let s = Synthetic::parse("FRA6:seed=1:lmin=1:lmax=120").unwrap();
-        assert_eq!(s, Synthetic { spectrum: Spectrum::Fra6, seed: 1, lambda_min: 1.0, lambda_max: 120.0 });
+        assert_eq!(s, Synthetic { spectrum: Spectrum::Fra6, seed: 1, lambda_min: 1.0, lambda_max: 120.0, run_in: DEFAULT_RUN_IN });
         assert_eq!(Synthetic::parse("ERRI-low:seed=3").unwrap().spectrum, Spectrum::ErriLow);
         let s = Synthetic::parse(" erri-HIGH ").unwrap();
-        assert_eq!(s, Synthetic { spectrum: Spectrum::ErriHigh, seed: DEFAULT_SEED, lambda_min: 1.0, lambda_max: 120.0 });
+        assert_eq!(s, Synthetic { spectrum: Spectrum::ErriHigh, seed: DEFAULT_SEED, lambda_min: 1.0, lambda_max: 120.0, run_in: DEFAULT_RUN_IN });
         let s = Synthetic::parse("fra2: LMAX = 300 :lmin=2.5:Seed=18446744073709551615").unwrap();
         assert_eq!((s.spectrum, s.seed, s.lambda_min, s.lambda_max), (Spectrum::Fra2, u64::MAX, 2.5, 300.0));
         for spectrum in Spectrum::ALL {
@@ -1386,13 +1480,57 @@ mod tests {
         let dir = std::env::temp_dir().join(format!("railfmu-irr-src-{}", std::process::id()));
         std::fs::create_dir_all(&dir).unwrap();
         std::fs::write(dir.join("m.csv"), format!("{CSV_HEADER}\n0,1e-3,0,0,0\n10,3e-3,0,0,0\n")).unwrap();
-        let rec = Source::parse("m.csv").unwrap().load(Some(&dir), 0.0);
-        let missing = Source::parse("m.csv").unwrap().load(None, 0.0);
+        let rec = Source::parse("m.csv").unwrap().load(Some(&dir), 0.0, 0.0);
+        let missing = Source::parse("m.csv").unwrap().load(None, 0.0, 0.0);
         std::fs::remove_dir_all(&dir).unwrap();
         assert!((rec.unwrap().at(5.0).alignment - 2e-3).abs() < 1e-18);
         assert!(missing.unwrap_err().starts_with("m.csv:"));
-        let syn = Source::parse("FRA5:seed=2").unwrap().load(None, 9000.0).unwrap();
+        let syn = Source::parse("FRA5:seed=2").unwrap().load(None, 9000.0, 0.0).unwrap();
         assert!(syn.period().unwrap() >= 9000.0);
-        assert_eq!(Source::None.load(None, 1.0).unwrap(), Irregularities::none());
+        assert_eq!(Source::None.load(None, 1.0, 0.0).unwrap(), Irregularities::none());
+    }
+
+    #[test]
+    fn run_in_fades_the_record_in_smoothly() {
+        // FRA4 from station 30 m with the default run-in of 50 m, against the record
+        // itself (runin=0): zero up to 30 m, w·q over the run-in, q beyond.
+        let full = Source::parse("FRA4:seed=1:runin=0").unwrap().load(None, 500.0, 30.0).unwrap();
+        let faded = Source::parse("FRA4:seed=1").unwrap().load(None, 500.0, 30.0).unwrap();
+        let (start, l) = (30.0, DEFAULT_RUN_IN);
+        for s in [-20.0, 0.0, 29.999, 30.0] {
+            assert_eq!(faded.sample_smooth(s).0, Irregularity::default(), "ideal track at {s}");
+            assert_eq!(faded.at(s), Irregularity::default(), "ideal track at {s} (linear)");
+        }
+        for s in [start + l, start + l + 0.37, 250.0] {
+            assert_eq!(faded.sample_smooth(s), full.sample_smooth(s), "the record itself at {s}");
+            assert_eq!(faded.sample(s), full.sample(s));
+        }
+        // Midway the smoothstep is ½, its slope 15/(8L), its curvature 0.
+        let mid = start + 0.5 * l;
+        let (q, dq, ddq) = full.sample_smooth(mid);
+        let (v, r, k) = faded.sample_smooth(mid);
+        assert!((v.alignment - 0.5 * q.alignment).abs() < 1e-18);
+        assert!((r.alignment - (15.0 / (8.0 * l) * q.alignment + 0.5 * dq.alignment)).abs() < 1e-15);
+        assert!((k.alignment - (2.0 * 15.0 / (8.0 * l) * dq.alignment + 0.5 * ddq.alignment)).abs() < 1e-13);
+        // The rates are the derivatives of the values (central differences), also
+        // across the window's ends, where value, slope and curvature stay continuous.
+        for s in [start + 1e-3, start + 7.3, start + 0.5 * l, start + l - 1e-3, start + l + 0.05] {
+            let d = 1e-4;
+            let (a, b) = (faded.sample_smooth(s - d), faded.sample_smooth(s + d));
+            let (_, r, k) = faded.sample_smooth(s);
+            for (num, exact, scale) in [
+                ((b.0.alignment - a.0.alignment) / (2.0 * d), r.alignment, r.alignment.abs() + 1e-6),
+                ((b.1.vertical - a.1.vertical) / (2.0 * d), k.vertical, k.vertical.abs() + 1e-4),
+            ] {
+                assert!((num - exact).abs() < 1e-3 * scale, "at {s}: {num} against {exact}");
+            }
+        }
+        // The linear sample carries the window too.
+        let (v, _) = faded.sample(mid);
+        assert!((v.gauge - 0.5 * full.sample(mid).0.gauge).abs() < 1e-18);
+        // Bad run-ins are refused with the reason.
+        for bad in ["FRA4:runin=-1", "FRA4:runin=x", "FRA4:runin=1e9"] {
+            assert!(Synthetic::parse(bad).unwrap_err().contains("runin"), "{bad}");
+        }
     }
 }

@@ -210,6 +210,24 @@ def test_a_large_lateral_rail_shift_derails_with_a_discard(make):
     assert v.fmu.getBooleanStatus(fmi2Terminated) is True
 
 
+def test_synthetic_irregularities_fade_in_from_the_leading_wheelset(make, vehicle):
+    """A synthetic record starts at the leading wheelset's initial station and fades in
+    over its run-in (50 m by default): on FRA4, rough enough to flange the vehicle,
+    every wheel starts with its static load (ideal track under every wheelset), and
+    over the first 6 m (the window at most 1.3 % of the record) the loads stay within
+    5 % of it. With `runin=0` the full record is under the wheelsets at t = 0: they
+    start off their equilibria with unequal loads (the trailing wheelsets used to
+    start unloaded on their flanges, and the first step was discarded)."""
+    total = sum(masses(vehicle).values()) * G
+    names = [f"{w}.Q" for w in WHEELS]
+    faded = make("faded").init({"speed": 30.0, "track.irregularities": "FRA4:seed=1"})
+    np.testing.assert_allclose(faded.get(names), total / 8, rtol=1e-3)
+    q = faded.run(0.2, 1e-3, names)
+    assert np.abs(q / (total / 8) - 1).max() < 0.05
+    full = make("full").init({"speed": 30.0, "track.irregularities": "FRA4:seed=1:runin=0"})
+    assert np.abs(np.array(full.get(names)) / (total / 8) - 1).max() > 0.2
+
+
 @pytest.mark.parametrize("variant", [{}, {"contact.formulation": "ECF"}, {"longitudinal": "free"}, {"formulation": "augmented", "longitudinal": "free"}], ids=["CCF", "ECF", "free", "augmented-free"])
 def test_fmu_state_restores_bit_identically(make, variant):
     """A state taken mid-run and restored (in place, and serialized into a fresh

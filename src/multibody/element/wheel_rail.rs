@@ -660,7 +660,7 @@ mod tests {
         let wheel = crate::profile::builtin("S1002").unwrap();
         let rail = crate::profile::builtin("UIC60").unwrap();
         let pc = ProfileContact::build(wheel, &rail, Setup::default(), 0.008, steel).unwrap();
-        let irr = Source::parse("ERRI-high:seed=4").unwrap().load(None, 500.0).unwrap();
+        let irr = Source::parse("ERRI-high:seed=4:runin=0").unwrap().load(None, 500.0, 0.0).unwrap();
         let creep = CreepModel::new(Law::Linear, steel.shear_modulus(), 0.28, None);
         let w = WheelRail::new(0, ContactModel::Table(std::sync::Arc::new(pc)), creep, 0.36, Some(std::sync::Arc::new(irr)), 1.5).unwrap();
         let offset = [1e-4, -2e-4, 1e-4];
