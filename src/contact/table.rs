@@ -8,7 +8,14 @@
 //! rails, and the lowest contact point of each wheel with every geometric quantity;
 //! queries interpolate between rows with monotone piecewise cubics (PCHIP): smooth
 //! (C1) for the integrator, while the jump of a point from tread to flange stays a
-//! steep rise one grid step wide instead of an overshooting spline.
+//! steep rise one grid step wide instead of an overshooting spline. The wheelset's
+//! vertical displacement and roll, whose second derivatives enter the constraint
+//! contact's accelerations (z″ẏ², φ″ẏ²), are quintic Hermite instead (C2): the same
+//! values and slopes at the rows, with second derivatives there too, so that the
+//! equations of motion stay continuous across rows. With the cubic's second
+//! derivative jumping at every row (by up to Δz′/h where the point jumps onto the
+//! flange), a flange impact was a discontinuity of the right-hand side that an
+//! error-controlled step could only cross by falling below a nanosecond.
 
 use super::pair::WheelRailPair;
 use super::search::{constrained, ContactPoint, Curvatures, Pose, SearchOptions};
@@ -69,6 +76,9 @@ pub struct ContactTable {
     /// coefficients) stays.
     unit: Vec<[f64; UNIT]>,
     unit_slopes: Vec<[f64; UNIT]>,
+    /// Second derivatives d²z/dy², d²φ/dy² at the rows for the quintic Hermite of z and
+    /// roll ([`pose_curvatures`]).
+    curvatures: Vec<[f64; 2]>,
 }
 
 /// Unit-load ellipse and Kalker coefficients of both wheels.
@@ -157,6 +167,52 @@ fn pchip_slopes<const N: usize>(values: &[[f64; N]], h: f64) -> Vec<[f64; N]> {
         }
     }
     d
+}
+
+/// Second derivatives of z and roll at the rows: the central difference of their PCHIP
+/// slopes (one-sided at the ends). Where the slopes change little this is the
+/// function's second derivative to O(h²); across the tread-to-flange jump it is the
+/// mean rate of the slopes over the two intervals, bounded like the slopes themselves.
+fn pose_curvatures(slopes: &[[f64; COLUMNS]], h: f64) -> Vec<[f64; 2]> {
+    let n = slopes.len();
+    (0..n)
+        .map(|i| {
+            let (a, b) = (i.saturating_sub(1), (i + 1).min(n - 1));
+            std::array::from_fn(|k| (slopes[b][k] - slopes[a][k]) / ((b - a) as f64 * h))
+        })
+        .collect()
+}
+
+/// The quintic Hermite of one interval of length h at t ∈ [0, 1] through the values
+/// v, slopes d and second derivatives c at its ends: value, slope and second
+/// derivative (C2 across intervals).
+fn quintic(v: [f64; 2], d: [f64; 2], c: [f64; 2], t: f64, h: f64) -> (f64, f64, f64) {
+    let (t2, t3) = (t * t, t * t * t);
+    let (t4, t5) = (t3 * t, t3 * t2);
+    let (dv, dd, dc) = (v[1] - v[0], [d[0] * h, d[1] * h], [c[0] * h * h, c[1] * h * h]);
+    // p(t) = v0 + d0 h t + c0 h² t²/2 + the quintic blend of what the ends still need.
+    let value = v[0]
+        + dd[0] * t
+        + 0.5 * dc[0] * t2
+        + (10.0 * t3 - 15.0 * t4 + 6.0 * t5) * dv
+        + (-6.0 * t3 + 8.0 * t4 - 3.0 * t5) * dd[0]
+        + (-4.0 * t3 + 7.0 * t4 - 3.0 * t5) * dd[1]
+        + (-1.5 * t3 + 1.5 * t4 - 0.5 * t5) * dc[0]
+        + (0.5 * t3 - t4 + 0.5 * t5) * dc[1];
+    let slope = dd[0]
+        + dc[0] * t
+        + (30.0 * t2 - 60.0 * t3 + 30.0 * t4) * dv
+        + (-18.0 * t2 + 32.0 * t3 - 15.0 * t4) * dd[0]
+        + (-12.0 * t2 + 28.0 * t3 - 15.0 * t4) * dd[1]
+        + (-4.5 * t2 + 6.0 * t3 - 2.5 * t4) * dc[0]
+        + (1.5 * t2 - 4.0 * t3 + 2.5 * t4) * dc[1];
+    let curvature = dc[0]
+        + (60.0 * t - 180.0 * t2 + 120.0 * t3) * dv
+        + (-36.0 * t + 96.0 * t2 - 60.0 * t3) * dd[0]
+        + (-24.0 * t + 84.0 * t2 - 60.0 * t3) * dd[1]
+        + (-9.0 * t + 18.0 * t2 - 10.0 * t3) * dc[0]
+        + (3.0 * t - 12.0 * t2 + 10.0 * t3) * dc[1];
+    (value, slope / h, curvature / (h * h))
 }
 
 /// Values of the Hermite cubics of one interval at t ∈ [0, 1], and the slopes of the
@@ -284,9 +340,10 @@ impl ContactTable {
         }
         let values: Vec<[f64; COLUMNS]> = rows.iter().map(columns).collect();
         let slopes = pchip_slopes(&values, step);
+        let curvatures = pose_curvatures(&slopes, step);
         let unit = vec![[0.0; UNIT]; rows.len()];
         let unit_slopes = unit.clone();
-        let table = ContactTable { y0: ys[first], step, rows, values, slopes, unit, unit_slopes };
+        let table = ContactTable { y0: ys[first], step, rows, values, slopes, unit, unit_slopes, curvatures };
         Ok((table, missing.map_or(Ok(()), Err)))
     }
 
@@ -338,14 +395,15 @@ impl ContactTable {
         let f = (y - self.y0) / self.step;
         let i = (f.floor() as usize).min(self.rows.len() - 2);
         let t = f - i as f64;
-        // Slopes of z and roll only.
-        let (c, dc) = hermite(&self.values[i], &self.values[i + 1], &self.slopes[i], &self.slopes[i + 1], t, self.step, 2);
+        let (mut c, _) = hermite(&self.values[i], &self.values[i + 1], &self.slopes[i], &self.slopes[i + 1], t, self.step, 0);
         let (u, _) = hermite(&self.unit[i], &self.unit[i + 1], &self.unit_slopes[i], &self.unit_slopes[i + 1], t, self.step, 0);
-        // Second derivatives of z and roll: the Hermite basis differentiated twice.
-        let h = self.step;
-        let (c00, c10, c01, c11) = ((12.0 * t - 6.0) / (h * h), (6.0 * t - 4.0) / h, (6.0 - 12.0 * t) / (h * h), (6.0 * t - 2.0) / h);
-        let (v0, v1, d0, d1) = (&self.values[i], &self.values[i + 1], &self.slopes[i], &self.slopes[i + 1]);
-        let curvature = |k: usize| c00 * v0[k] + c10 * d0[k] + c01 * v1[k] + c11 * d1[k];
+        // z and roll (columns 0 and 1): the quintic, with its slope and second derivative.
+        let pose = [0, 1].map(|k| {
+            let (v, s) = (&self.values, &self.slopes);
+            quintic([v[i][k], v[i + 1][k]], [s[i][k], s[i + 1][k]], [self.curvatures[i][k], self.curvatures[i + 1][k]], t, self.step)
+        });
+        c[0] = pose[0].0;
+        c[1] = pose[1].0;
         let (a, b) = (&self.rows[i], &self.rows[i + 1]);
         let near = if t < 0.5 { a } else { b };
         let second = |x: f64| if x >= 1.0 { f64::INFINITY } else { x };
@@ -360,10 +418,10 @@ impl ContactTable {
         };
         Some(Sample {
             row,
-            roll_per_y: dc[1],
-            z_per_y: dc[0],
-            roll_per_y2: curvature(1),
-            z_per_y2: curvature(0),
+            roll_per_y: pose[1].1,
+            z_per_y: pose[0].1,
+            roll_per_y2: pose[1].2,
+            z_per_y2: pose[0].2,
             unit_left: (u[0], u[1], u[2]),
             unit_right: (u[7], u[8], u[9]),
             kalker_left: crate::creep::KalkerCoefficients { c11: u[3], c22: u[4], c23: u[5], c33: u[6] },
@@ -405,12 +463,35 @@ mod tests {
         let pair = s1002_uic60();
         let table = ContactTable::build(&pair, -0.008, 0.008, 5e-5, &SearchOptions::default()).unwrap();
         for y in [-6.1337e-3, -1.0171e-3, 0.2113e-3, 3.3137e-3, 5.9021e-3] {
-            let h = 1e-7;
+            // The quintic's fourth derivative is large next to the flange jump: a
+            // small difference step keeps the difference quotient's error O(h²) small.
+            let h = 1e-8;
             let (p, m, c) = (table.at(y + h).unwrap(), table.at(y - h).unwrap(), table.at(y).unwrap());
             let (dz, dr) = ((p.z_per_y - m.z_per_y) / (2.0 * h), (p.roll_per_y - m.roll_per_y) / (2.0 * h));
             assert!((dz - c.z_per_y2).abs() < 1e-5 * (1.0 + dz.abs()), "y = {y}: {dz} vs {}", c.z_per_y2);
             assert!((dr - c.roll_per_y2).abs() < 1e-5 * (1.0 + dr.abs()), "y = {y}: {dr} vs {}", c.roll_per_y2);
         }
+    }
+
+    #[test]
+    fn pose_is_c2_across_rows_also_where_the_point_jumps_to_the_flange() {
+        // The cubic's second derivative jumped at every row, by up to 2·10⁴ 1/m at the
+        // flange (a discontinuity of the vehicle's equations); the quintic's does not,
+        // and it keeps the rows' values and slopes.
+        let pair = s1002_uic60();
+        let table = ContactTable::build(&pair, -0.010, 0.010, 5e-5, &SearchOptions::default()).unwrap();
+        let n = table.rows().len();
+        let mut largest: f64 = 0.0;
+        for i in 1..n - 1 {
+            let y = table.y(i);
+            let (a, b, at) = (table.at(y - 1e-12).unwrap(), table.at(y + 1e-12).unwrap(), table.at(y).unwrap());
+            assert!((at.row.pose.z - table.values[i][0]).abs() < 1e-15 && (at.z_per_y - table.slopes[i][0]).abs() < 1e-9, "row {i}");
+            for (l, r) in [(a.z_per_y2, b.z_per_y2), (a.roll_per_y2, b.roll_per_y2)] {
+                assert!((l - r).abs() < 1e-5 * (1.0 + l.abs()), "y = {y}: {l} | {r}");
+            }
+            largest = largest.max(at.roll_per_y2.abs());
+        }
+        assert!(largest > 100.0, "the flange jump is in the table ({largest})");
     }
 
     #[test]

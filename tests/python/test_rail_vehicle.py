@@ -228,6 +228,18 @@ def test_synthetic_irregularities_fade_in_from_the_leading_wheelset(make, vehicl
     assert np.abs(np.array(full.get(names)) / (total / 8) - 1).max() > 0.2
 
 
+def test_flange_impacts_on_rough_track_are_integrated_through(make):
+    """On FRA4 track at 30 m/s the leading wheelset's flange strikes the rail at
+    3.70 s (the contact angle jumps past 0.4 rad): the step used to fall below a
+    nanosecond there and end with fmi2Discard, where the CCF table's second
+    derivatives jumped from row to row. Now the run goes on, with the default
+    tolerance and BDF2."""
+    v = make().init({"speed": 30.0, "track.irregularities": "FRA4:seed=1"})
+    angles = v.run(3.8, 1e-3, [f"wheelset[1].{side}.contact_angle" for side in ("left", "right")])
+    assert v.time == pytest.approx(3.8)
+    assert angles[-200:].max() > 0.4, "the flange impact is in the run"
+
+
 @pytest.mark.parametrize("variant", [{}, {"contact.formulation": "ECF"}, {"longitudinal": "free"}, {"formulation": "augmented", "longitudinal": "free"}], ids=["CCF", "ECF", "free", "augmented-free"])
 def test_fmu_state_restores_bit_identically(make, variant):
     """A state taken mid-run and restored (in place, and serialized into a fresh
