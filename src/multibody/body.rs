@@ -105,7 +105,26 @@ impl Motion {
     /// Generalized force L̄ᵀ f̄ + H̄ᵀ τ̄ of a wrench (global components).
     pub fn generalized(&self, w: &Wrench) -> Coords {
         let at = self.frame.rotation.transpose();
-        self.l.transpose() * (at * w.force) + self.h.transpose() * (at * w.moment)
+        self.transposed(&(at * w.force), &(at * w.moment))
+    }
+
+    /// L̄ᵀ f + H̄ᵀ τ (track components) by the columns that [`Body::motion`] fills: L̄ has
+    /// the tangent under s and unit columns under y and z, H̄ the Darboux vector under s
+    /// and the roll, pitch and yaw axes under theirs (a 6×3 product would spend most of
+    /// its work on the zeros).
+    fn transposed(&self, f: &Vector3<f64>, tau: &Vector3<f64>) -> Coords {
+        let (l, h) = (&self.l, &self.h);
+        let dot = |m: &Jacobian, c: usize, v: &Vector3<f64>| m[(0, c)] * v.x + m[(1, c)] * v.y + m[(2, c)] * v.z;
+        Coords::new(dot(l, S, f) + dot(h, S, tau), f.y, f.z, dot(h, ROLL, tau), dot(h, PITCH, tau), dot(h, YAW, tau))
+    }
+
+    /// The force and moment directions (global) whose products with a wrench give
+    /// zᵀ Q of its generalized force Q = [`Self::generalized`]: A L̄ z and A H̄ z. With z
+    /// a row of a system's inverse, one component of its solution costs two dot
+    /// products per wrench.
+    pub fn work_rates(&self, z: &Coords) -> (Vector3<f64>, Vector3<f64>) {
+        let a = &self.frame.rotation;
+        (a * (self.l * z), a * (self.h * z))
     }
 }
 
@@ -162,15 +181,33 @@ impl Body {
         }
     }
 
-    /// M = m L̄ᵀ L̄ + H̄ᵀ Ī H̄.
+    /// M = m L̄ᵀ L̄ + H̄ᵀ Ī H̄, by the columns of L̄ and H̄ that are not zero (see
+    /// [`Motion::transposed`]): L̄ᵀ L̄ couples s with y and z only, H̄ has no y or z
+    /// column.
     pub fn mass_matrix(&self, m: &Motion) -> Mat6 {
-        m.l.transpose() * m.l * self.mass + m.h.transpose() * m.inertia_track * m.h
+        const ANGULAR: [usize; 4] = [S, ROLL, PITCH, YAW];
+        let mut out = Mat6::zeros();
+        let ih = ANGULAR.map(|j| m.inertia_track * m.h.column(j));
+        for &i in &ANGULAR {
+            let hi = m.h.column(i);
+            for (&j, ihj) in ANGULAR.iter().zip(&ih) {
+                out[(i, j)] = hi.dot(ihj);
+            }
+        }
+        let t = m.l.column(S);
+        out[(S, S)] += self.mass * t.norm_squared();
+        for k in [Y, Z] {
+            out[(S, k)] = self.mass * t[k];
+            out[(k, S)] = self.mass * t[k];
+            out[(k, k)] = self.mass;
+        }
+        out
     }
 
     /// Q_v = −m L̄ᵀ c_r − H̄ᵀ (Ī c_ω + ω × Ī ω).
     pub fn inertia_forces(&self, m: &Motion) -> Coords {
         let iw = m.inertia_track * m.omega_track;
-        -(m.l.transpose() * m.acc_bias) * self.mass - m.h.transpose() * (m.inertia_track * m.alpha_bias + m.omega_track.cross(&iw))
+        -m.transposed(&(m.acc_bias * self.mass), &(m.inertia_track * m.alpha_bias + m.omega_track.cross(&iw)))
     }
 
     /// The absolute acceleration of the centre of gravity and the angular

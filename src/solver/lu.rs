@@ -101,73 +101,109 @@ where
 /// a few right-hand sides (nalgebra's generic LU costs about twice as much there).
 #[derive(Clone, Copy, Debug)]
 pub struct SmallLu<const N: usize> {
-    m: SMatrix<f64, N, N>,
+    /// The factors by columns, L below the diagonal (unit diagonal), U on and above.
+    cols: [[f64; N]; N],
     perm: [usize; N],
 }
 
 impl<const N: usize> SmallLu<N> {
     /// None when a pivot is zero or not finite (a singular matrix). Eliminated by
-    /// columns on the column-major storage, so that the updates are contiguous.
-    pub fn new(mut m: SMatrix<f64, N, N>) -> Option<Self> {
+    /// columns on nalgebra's column-major array, indexed as fixed-size arrays so that
+    /// the loops carry no bounds checks.
+    pub fn new(m: SMatrix<f64, N, N>) -> Option<Self> {
+        let mut a = m.data.0;
         let mut perm = [0; N];
         for (k, p) in perm.iter_mut().enumerate() {
             *p = k;
         }
-        let a = m.as_mut_slice();
+        // Every inner loop runs over all N rows (the rows above k masked), so that the
+        // compiler unrolls and vectorises it: x − 0·m leaves those rows as they are.
         for k in 0..N {
-            let col = &a[k * N..k * N + N];
             let mut piv = k;
-            for i in k + 1..N {
-                if col[i].abs() > col[piv].abs() {
+            for i in 0..N {
+                if i > k && a[k][i].abs() > a[k][piv].abs() {
                     piv = i;
                 }
             }
-            let best = col[piv].abs();
+            let best = a[k][piv].abs();
             if !(best > 0.0) || !best.is_finite() {
                 return None;
             }
             if piv != k {
-                for j in 0..N {
-                    a.swap(j * N + piv, j * N + k);
+                for col in a.iter_mut() {
+                    col.swap(piv, k);
                 }
                 perm.swap(piv, k);
             }
-            let (left, right) = a.split_at_mut((k + 1) * N);
-            let col = &mut left[k * N..];
-            let inv = 1.0 / col[k];
-            for l in &mut col[k + 1..] {
-                *l *= inv;
+            let inv = 1.0 / a[k][k];
+            let mut l = [0.0; N];
+            for (i, (li, ai)) in l.iter_mut().zip(a[k].iter_mut()).enumerate() {
+                if i > k {
+                    *ai *= inv;
+                    *li = *ai;
+                }
             }
-            for cj in right.chunks_exact_mut(N) {
-                let mkj = cj[k];
+            for col in a.iter_mut().skip(k + 1) {
+                let mkj = col[k];
                 if mkj != 0.0 {
-                    for (x, l) in cj[k + 1..].iter_mut().zip(&col[k + 1..]) {
-                        *x -= l * mkj;
+                    for (x, li) in col.iter_mut().zip(&l) {
+                        *x -= li * mkj;
                     }
                 }
             }
         }
-        Some(SmallLu { m, perm })
+        Some(SmallLu { cols: a, perm })
     }
 
     pub fn solve(&self, b: &SVector<f64, N>) -> SVector<f64, N> {
-        let a = self.m.as_slice();
-        let mut x = SVector::<f64, N>::from_fn(|i, _| b[self.perm[i]]);
-        let v = x.as_mut_slice();
-        for (j, col) in a.chunks_exact(N).enumerate() {
+        let a = &self.cols;
+        let mut v = [0.0; N];
+        for (vi, &p) in v.iter_mut().zip(&self.perm) {
+            *vi = b[p];
+        }
+        for j in 0..N {
             let xj = v[j];
-            for (xi, l) in v[j + 1..].iter_mut().zip(&col[j + 1..]) {
-                *xi -= l * xj;
+            for i in j + 1..N {
+                v[i] -= a[j][i] * xj;
             }
         }
-        for (j, col) in a.chunks_exact(N).enumerate().rev() {
-            v[j] /= col[j];
+        for j in (0..N).rev() {
+            v[j] /= a[j][j];
             let xj = v[j];
-            for (xi, u) in v[..j].iter_mut().zip(&col[..j]) {
-                *xi -= u * xj;
+            for i in 0..j {
+                v[i] -= a[j][i] * xj;
             }
         }
-        x
+        SVector::from(v)
+    }
+
+    /// Solves Aᵀ z = b with the factors of A (PA = LU, so Aᵀ = Uᵀ Lᵀ P): a row of A⁻¹
+    /// when b is a unit vector, which is how a few components of A⁻¹ r for many r cost
+    /// one dot product each.
+    pub fn solve_transpose(&self, b: &SVector<f64, N>) -> SVector<f64, N> {
+        let a = &self.cols;
+        let mut v: [f64; N] = b.data.0[0];
+        // Uᵀ y = b: column j of U (rows above the diagonal) against the y found so far.
+        for j in 0..N {
+            let mut dot = 0.0;
+            for i in 0..j {
+                dot += a[j][i] * v[i];
+            }
+            v[j] = (v[j] - dot) / a[j][j];
+        }
+        // Lᵀ w = y: column j of L (rows below the diagonal, unit diagonal).
+        for j in (0..N).rev() {
+            let mut dot = 0.0;
+            for i in j + 1..N {
+                dot += a[j][i] * v[i];
+            }
+            v[j] -= dot;
+        }
+        let mut z = SVector::<f64, N>::zeros();
+        for (i, &p) in self.perm.iter().enumerate() {
+            z[p] = v[i];
+        }
+        z
     }
 }
 
@@ -185,6 +221,9 @@ mod tests {
         assert!((got - x).norm() < 1e-13, "{got}");
         let dense = Lu::new(nalgebra::DMatrix::from_fn(4, 4, |i, j| a[(i, j)])).unwrap().solve(&nalgebra::DVector::from_fn(4, |i, _| (a * x)[i]));
         assert!((dense - nalgebra::DVector::from_fn(4, |i, _| x[i])).norm() < 1e-13);
+        // The transposed system with the same factors.
+        let got = SmallLu::new(a).expect("regular").solve_transpose(&(a.transpose() * x));
+        assert!((got - x).norm() < 1e-13, "{got}");
         let mut singular = a;
         singular.column_mut(2).fill(0.0);
         assert!(SmallLu::new(singular).is_none());

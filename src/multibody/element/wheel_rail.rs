@@ -442,11 +442,25 @@ impl WheelRail {
         let lu = SmallLu::new(a)?;
         let base = lu.solve(&b0);
         let rows = |g: Coords| SVector::<f64, 6>::from_fn(|i, _| if ROWS[i] == S && !free_s { 0.0 } else { g[ROWS[i]] });
-        let mut sol = base;
+        // The fixed point needs only the normal forces of each creep wrench: rows 4 and
+        // 5 of A⁻¹ turned into force and moment directions (Motion::work_rates), so that
+        // a pass costs four dot products instead of two generalized forces and a solve.
+        let directions = [4, 5].map(|k| {
+            let z = lu.solve_transpose(&SVector::<f64, 6>::from_fn(|i, _| if i == k { 1.0 } else { 0.0 }));
+            // The covector over the coordinates: row i of the system is coordinate ROWS[i].
+            let mut y = Coords::zeros();
+            for (i, &r) in ROWS.iter().enumerate() {
+                y[r] = if r == S && !free_s { 0.0 } else { z[i] };
+            }
+            m.work_rates(&y)
+        });
+        let mut creep = Wrench::default();
         let out = self.fixed_point(c, &mut p, [base[4], base[5]], |w| {
-            sol = base + lu.solve(&(rows(m.generalized(&w[0])) + rows(m.generalized(&w[1]))));
-            Some([sol[4], sol[5]])
+            creep = Wrench { force: w[0].force + w[1].force, moment: w[0].moment + w[1].moment };
+            let n = |k: usize| base[4 + k] + directions[k].0.dot(&creep.force) + directions[k].1.dot(&creep.moment);
+            Some([n(0), n(1)])
         })?;
+        let sol = base + lu.solve(&rows(m.generalized(&creep)));
         let mut qdd = Coords::zeros();
         qdd[S] = sol[0];
         qdd[Y] = sol[1];
