@@ -1,25 +1,31 @@
-//! Step-throughput and memory benchmark for the packaged Wheelset FMU.
+//! Step-throughput and memory benchmark for the packaged Wheelset and RailVehicle FMUs.
 //!
 //! This harness (`harness = false`) loads the FMU's shared library directly with
 //! `dlopen` -- no Python, no FMI library in the loop -- and drives it exactly as a
 //! co-simulation master would: set the `speed` input, `fmi2DoStep` with a 1 ms
 //! communication step, read `wheelset[1].y` with `fmi2GetReal`, repeat.
 //!
-//! Targets (from the issue):
-//! * real-time factor (simulated time / wall time) >= 1000 on one core;
-//! * one instance uses less than 5 MB.
+//! Targets (from the issues), per model (the modelDescription's model identifier):
+//! * Wheelset: real-time factor (simulated time / wall time) >= 1000 on one core in
+//!   every scenario; one instance uses less than 5 MB;
+//! * RailVehicle (Manchester vehicle): >= 100 in the embedding formulation on
+//!   S1002/UIC60 CCF tables with Polach creep (the default), >= 10 in the augmented
+//!   one; the other scenarios (ECF, FASTSIM, online search) are reported without a
+//!   target; one instance uses less than 20 MB.
 //!
 //! Usage:
 //! ```text
-//! cargo xtask fmu                       # builds target/fmu/Wheelset.fmu
+//! cargo xtask fmu                       # builds target/fmu/*.fmu
 //! cargo bench --bench fmu_step
 //! RAILFMU_FMU=/path/to/Wheelset.fmu RAILFMU_BENCH_SECONDS=10 cargo bench --bench fmu_step
+//! RAILFMU_FMU=target/fmu/RailVehicle.fmu cargo bench --bench fmu_step
 //! ```
 //! Environment:
 //! * `RAILFMU_FMU`             FMU to load (default `<crate>/target/fmu/Wheelset.fmu`)
-//! * `RAILFMU_BENCH_SECONDS`   simulated seconds per run (default 60)
+//! * `RAILFMU_BENCH_SECONDS`   simulated seconds per run (default 60; RailVehicle 5)
 //! * `RAILFMU_BENCH_REPEATS`   runs per scenario (default 3)
-//! * `RAILFMU_BENCH_INSTANCES` instances for the memory measurement (default 100)
+//! * `RAILFMU_BENCH_INSTANCES` instances for the memory measurement (default 100; RailVehicle 10)
+//! * `RAILFMU_BENCH_FILTER`    runs only the scenarios whose label contains it
 //! * `RAILFMU_BENCH_METHOD`    `solver.method` of every scenario (BDF2, TR-BDF2)
 //!
 //! Everything runs on the main thread (single-threaded); the process is not pinned
@@ -558,10 +564,58 @@ fn unpack(fmu: &Path, dir: &Path) -> Result<(), String> {
 // ---------------------------------------------------------------------------
 
 const STEP: f64 = 1e-3;
-const RTF_TARGET: f64 = 1000.0;
-const MEM_TARGET_BYTES: f64 = 5.0e6;
+
+/// What a model is measured on and against.
+struct Plan {
+    scenarios: Vec<Scenario>,
+    memory_target_bytes: f64,
+    default_seconds: f64,
+    default_instances: usize,
+}
+
+/// The scenarios and targets of the model named by `model_identifier`.
+fn plan(model_identifier: &str) -> Plan {
+    let sc = |label, strings: Vec<(&'static str, &'static str)>, sets: Vec<(&'static str, f64)>, io, target| Scenario { label, sets, strings, io, target };
+    let disturbed = || vec![("init.y", 0.003)];
+    if model_identifier == "RailVehicle" {
+        return Plan {
+            scenarios: vec![
+                sc("Manchester CCF Polach", vec![], vec![], true, Some(100.0)),
+                sc("  bare step", vec![], vec![], false, Some(100.0)),
+                sc("  init.y = 3 mm", vec![], disturbed(), true, None),
+                sc("  FASTSIM, init.y = 3 mm", vec![("creep.law", "fastsim")], disturbed(), true, None),
+                sc("  ECF, init.y = 3 mm", vec![("contact.formulation", "ECF")], disturbed(), true, None),
+                sc("  ECF-online, init.y 3mm", vec![("contact.formulation", "ECF-online")], disturbed(), true, None),
+                sc("  augmented, init.y 3 mm", vec![("formulation", "augmented")], disturbed(), true, Some(10.0)),
+            ],
+            memory_target_bytes: 20.0e6,
+            default_seconds: 5.0,
+            default_instances: 10,
+        };
+    }
+    Plan {
+        scenarios: vec![
+            sc(
+                "S1002/UIC60 CCF, Polach, init.y = 3 mm",
+                vec![("wheel.profile", "S1002"), ("rail.profile", "UIC60"), ("creep.law", "polach")],
+                disturbed(),
+                true,
+                Some(1000.0),
+            ),
+            sc("defaults (30 m/s)", vec![], vec![], true, Some(1000.0)),
+            sc("speed 5 m/s", vec![], vec![("speed", 5.0)], true, Some(1000.0)),
+            sc("init.y = 3 mm, 30 m/s", vec![], disturbed(), true, Some(1000.0)),
+            sc("init.y = 3 mm, bare step", vec![], disturbed(), false, Some(1000.0)),
+        ],
+        memory_target_bytes: 5.0e6,
+        default_seconds: 60.0,
+        default_instances: 100,
+    }
+}
 
 struct Scenario {
+    /// Median real-time factor to reach (None: reported only).
+    target: Option<f64>,
     label: &'static str,
     /// (variable, value) set before EnterInitializationMode.
     sets: Vec<(&'static str, f64)>,
@@ -703,13 +757,6 @@ fn main() {
 
 fn bench() -> Result<(), String> {
     let fmu = std::env::var_os("RAILFMU_FMU").map(PathBuf::from).unwrap_or_else(|| Path::new(env!("CARGO_MANIFEST_DIR")).join("target/fmu/Wheelset.fmu"));
-    let sim_seconds: f64 = env_parse("RAILFMU_BENCH_SECONDS", 60.0);
-    let repeats: usize = env_parse("RAILFMU_BENCH_REPEATS", 3usize).max(1);
-    let n_inst: usize = env_parse("RAILFMU_BENCH_INSTANCES", 100usize).max(1);
-    if !sim_seconds.is_finite() || sim_seconds <= 0.0 {
-        return Err(format!("RAILFMU_BENCH_SECONDS must be > 0, got {sim_seconds}"));
-    }
-
     if !fmu.is_file() {
         println!("fmu_step: no FMU at {} -- build it with `cargo xtask fmu` or set RAILFMU_FMU. Nothing measured.", fmu.display());
         return Ok(());
@@ -719,6 +766,13 @@ fn bench() -> Result<(), String> {
     unpack(&fmu, &dir.0)?;
     let xml = std::fs::read_to_string(dir.0.join("modelDescription.xml")).map_err(|e| format!("read modelDescription.xml: {e}"))?;
     let md = parse_model_description(&xml, &dir.0.join("resources"))?;
+    let Plan { scenarios: mut planned, memory_target_bytes, default_seconds, default_instances } = plan(&md.model_identifier);
+    let sim_seconds: f64 = env_parse("RAILFMU_BENCH_SECONDS", default_seconds);
+    let repeats: usize = env_parse("RAILFMU_BENCH_REPEATS", 3usize).max(1);
+    let n_inst: usize = env_parse("RAILFMU_BENCH_INSTANCES", default_instances).max(1);
+    if !sim_seconds.is_finite() || sim_seconds <= 0.0 {
+        return Err(format!("RAILFMU_BENCH_SECONDS must be > 0, got {sim_seconds}"));
+    }
     let so = dir.0.join("binaries/linux64").join(format!("{}.so", md.model_identifier));
     let so_size = std::fs::metadata(&so).map(|m| m.len()).unwrap_or(0);
 
@@ -763,18 +817,10 @@ fn bench() -> Result<(), String> {
     let mem = measure_memory(&api, &md, n_inst)?;
 
     // ---- timing ----
-    let mut scenarios = [
-        Scenario {
-            label: "S1002/UIC60 CCF, Polach, init.y = 3 mm",
-            strings: vec![("wheel.profile", "S1002"), ("rail.profile", "UIC60"), ("creep.law", "polach")],
-            sets: vec![("init.y", 0.003)],
-            io: true,
-        },
-        Scenario { label: "defaults (30 m/s)", strings: vec![], sets: vec![], io: true },
-        Scenario { label: "speed 5 m/s", strings: vec![], sets: vec![("speed", 5.0)], io: true },
-        Scenario { label: "init.y = 3 mm, 30 m/s", strings: vec![], sets: vec![("init.y", 0.003)], io: true },
-        Scenario { label: "init.y = 3 mm, bare step", strings: vec![], sets: vec![("init.y", 0.003)], io: false },
-    ];
+    if let Ok(filter) = std::env::var("RAILFMU_BENCH_FILTER") {
+        planned.retain(|sc| sc.label.contains(filter.as_str()));
+    }
+    let mut scenarios = planned;
     if let Ok(method) = std::env::var("RAILFMU_BENCH_METHOD") {
         let method: &'static str = Box::leak(method.into_boxed_str());
         for sc in scenarios.iter_mut() {
@@ -783,13 +829,14 @@ fn bench() -> Result<(), String> {
     }
     struct Row {
         label: &'static str,
+        target: Option<f64>,
         result: Result<(Vec<Run>, f64, f64), String>,
         skipped: bool,
     }
     let mut rows = Vec::new();
     for sc in &scenarios {
         if let Some(missing) = sc.sets.iter().map(|(n, _)| n).chain(sc.strings.iter().map(|(n, _)| n)).find(|n| md.var(n).is_none()).map(|n| (*n, 0.0)) {
-            rows.push(Row { label: sc.label, result: Err(format!("variable `{}` not in modelDescription.xml", missing.0)), skipped: true });
+            rows.push(Row { label: sc.label, target: sc.target, result: Err(format!("variable `{}` not in modelDescription.xml", missing.0)), skipped: true });
             continue;
         }
         let speed_value = sc.sets.iter().find(|(n, _)| *n == "speed").map(|&(_, v)| v).or(default_speed);
@@ -814,15 +861,18 @@ fn bench() -> Result<(), String> {
                 Ok((runs, best, med))
             }
         };
-        rows.push(Row { label: sc.label, result, skipped: false });
+        rows.push(Row { label: sc.label, target: sc.target, result, skipped: false });
     }
 
     // ---- report ----
     println!(
-        "{:<24} {:>8} {:>9} {:>9} {:>10} {:>10} {:>9} {:>9} {:>8} {:>11} {:>11}",
-        "scenario", "sim [s]", "wall best", "wall med", "RTF best", "RTF med", "µs/step", "µs/step", "init", "y end", "max |y|"
+        "{:<24} {:>8} {:>9} {:>9} {:>10} {:>10} {:>9} {:>9} {:>8} {:>11} {:>11} {:>7}",
+        "scenario", "sim [s]", "wall best", "wall med", "RTF best", "RTF med", "µs/step", "µs/step", "init", "y end", "max |y|", "target"
     );
-    println!("{:<24} {:>8} {:>9} {:>9} {:>10} {:>10} {:>9} {:>9} {:>8} {:>11} {:>11}", "", "", "[s]", "[s]", "", "", "best", "med", "[ms]", "[mm]", "[mm]");
+    println!(
+        "{:<24} {:>8} {:>9} {:>9} {:>10} {:>10} {:>9} {:>9} {:>8} {:>11} {:>11} {:>7}",
+        "", "", "[s]", "[s]", "", "", "best", "med", "[ms]", "[mm]", "[mm]", "RTF"
+    );
     let mut all_rtf_ok = true;
     let mut any_failed = false;
     for row in &rows {
@@ -835,7 +885,7 @@ fn bench() -> Result<(), String> {
                 let mut inits: Vec<f64> = runs.iter().map(|r| r.init_s).collect();
                 let last = runs.last().unwrap();
                 println!(
-                    "{:<24} {:>8.1} {:>9.4} {:>9.4} {:>10.0} {:>10.0} {:>9.2} {:>9.2} {:>8.2} {:>11.5} {:>11.5}",
+                    "{:<24} {:>8.1} {:>9.4} {:>9.4} {:>10.1} {:>10.1} {:>9.2} {:>9.2} {:>8.2} {:>11.5} {:>11.5} {:>7}",
                     row.label,
                     steps * STEP,
                     wall_best,
@@ -847,8 +897,9 @@ fn bench() -> Result<(), String> {
                     median(&mut inits) * 1e3,
                     last.y_final * 1e3,
                     last.y_max_abs * 1e3,
+                    row.target.map_or("-".to_string(), |t| format!("{t:.0}")),
                 );
-                all_rtf_ok &= *med >= RTF_TARGET;
+                all_rtf_ok &= row.target.is_none_or(|t| *med >= t);
             }
             Err(e) if row.skipped => println!("{:<24} SKIPPED: {e}", row.label),
             Err(e) => {
@@ -894,9 +945,9 @@ fn bench() -> Result<(), String> {
     }
     println!();
 
-    let mem_ok = per_inst_bytes < MEM_TARGET_BYTES;
+    let mem_ok = per_inst_bytes < memory_target_bytes;
     println!(
-        "targets: median RTF >= {RTF_TARGET:.0} in every scenario: {}; memory per instance < 5 MB: {} ({:.2} MB)",
+        "targets: median RTF at its target in every scenario that has one: {}; memory per instance < {:.0} MB: {} ({:.2} MB)",
         if any_failed {
             "ERROR"
         } else if all_rtf_ok {
@@ -904,6 +955,7 @@ fn bench() -> Result<(), String> {
         } else {
             "no"
         },
+        memory_target_bytes / 1e6,
         if mem_ok { "yes" } else { "no" },
         per_inst_bytes / 1e6
     );

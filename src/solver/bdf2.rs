@@ -180,7 +180,8 @@ where
                     let w = h / hp;
                     let c = 1.0 + 2.0 * w;
                     let local = -(1.0 + w).powi(2) / (6.0 * w * c);
-                    (&*x * ((1.0 + w).powi(2) / c) - xp * (w * w / c), h * (1.0 + w) / c, local / (local + 1.0 / 12.0))
+                    let (a, b) = ((1.0 + w).powi(2) / c, w * w / c);
+                    (x.zip_map(xp, |x, xp| x * a - xp * b), h * (1.0 + w) / c, local / (local + 1.0 / 12.0))
                 }
                 None => (x.clone(), h, 1.0),
             };
@@ -196,10 +197,10 @@ where
             // jump the history's curvature would throw the guess off.
             let guess = match &self.previous {
                 Some((xp, hp)) if smooth => {
-                    let a = (xp - &*x + &f0 * *hp) / (hp * hp);
-                    &*x + &f0 * h + a * (h * h)
+                    let (hp, h2) = (*hp, h * h);
+                    x.zip_zip_map(xp, &f0, |x, xp, f| x + f * h + (xp - x + f * hp) / (hp * hp) * h2)
                 }
-                _ => &*x + &f0 * h,
+                _ => x.zip_map(&f0, |x, f| x + f * h),
             };
             let Some((y, rate)) = self.newton.iterate(sys, &psi, guess, beta, x, rtol) else {
                 self.newton.stats.rejected += 1;
@@ -210,12 +211,13 @@ where
                 }
                 continue;
             };
-            let f1 = (&y - &psi) / beta;
+            let f1 = y.zip_map(&psi, |y, p| (y - p) / beta);
             // The difference to the trapezoidal rule over the same step.
-            let trapezoid = &*x + (&f0 + &f1) * (0.5 * h);
+            let mut raw = y.zip_zip_map(x, &f0, |y, x, f0| y - x - f0 * (0.5 * h));
+            raw.zip_apply(&f1, |e, f1| *e = (*e - f1 * (0.5 * h)) * constant);
             let order = if self.previous.is_some() { 3.0 } else { 2.0 };
             let clamped_below = (0.9 / MAX_RATIO).powf(order);
-            let err = self.newton.filtered_error(&((&y - trapezoid) * constant), x, &y, rtol, clamped_below);
+            let err = self.newton.filtered_error(raw, x, &y, rtol, clamped_below);
             if !err.is_finite() {
                 self.h = 0.25 * h;
                 if self.h < settings.min_step {

@@ -13,7 +13,8 @@ where
     DefaultAllocator: Allocator<Dm, Dm>,
 {
     m: OMatrix<f64, Dm, Dm>,
-    perm: Vec<usize>,
+    /// The row exchanged with row k at step k of the elimination.
+    swaps: Vec<usize>,
     /// Per column j: one past the last nonzero row of L below the diagonal, and the
     /// first nonzero row of U above it. The substitutions skip the zeros outside
     /// (a multibody iteration matrix's factors are about two thirds profile).
@@ -26,7 +27,7 @@ where
 {
     pub fn new(mut m: OMatrix<f64, Dm, Dm>) -> Option<Self> {
         let n = m.nrows();
-        let mut perm: Vec<usize> = (0..n).collect();
+        let mut swaps: Vec<usize> = (0..n).collect();
         for k in 0..n {
             let mut piv = k;
             for i in k + 1..n {
@@ -40,8 +41,8 @@ where
             }
             if piv != k {
                 m.swap_rows(piv, k);
-                perm.swap(piv, k);
             }
+            swaps[k] = piv;
             let p = m[(k, k)];
             for i in k + 1..n {
                 m[(i, k)] /= p;
@@ -63,17 +64,24 @@ where
                 (end, start)
             })
             .collect();
-        Some(Lu { m, perm, profile })
+        Some(Lu { m, swaps, profile })
     }
 
     /// Forward and back substitution by columns (axpy on contiguous storage, within
     /// each column's profile).
     pub fn solve(&self, b: &OVector<f64, Dm>) -> OVector<f64, Dm> {
-        let n = b.len();
         let mut out = b.clone();
-        let (m, x) = (self.m.as_slice(), out.as_mut_slice());
-        for (xi, &p) in x.iter_mut().zip(&self.perm) {
-            *xi = b[p];
+        self.solve_in_place(out.as_mut_slice());
+        out
+    }
+
+    /// [`Self::solve`] overwriting its right-hand side with the solution (no allocation:
+    /// the row exchanges are applied as the elimination made them).
+    pub fn solve_in_place(&self, x: &mut [f64]) {
+        let n = x.len();
+        let m = self.m.as_slice();
+        for (k, &p) in self.swaps.iter().enumerate() {
+            x.swap(k, p);
         }
         for (j, &(end, _)) in self.profile.iter().enumerate() {
             let xj = x[j];
@@ -92,7 +100,6 @@ where
                 }
             }
         }
-        out
     }
 }
 

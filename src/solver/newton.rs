@@ -7,7 +7,7 @@ use super::lu::Lu;
 use super::tr_bdf2::StepFailure;
 use super::OdeSystem;
 use nalgebra::allocator::Allocator;
-use nalgebra::{DMatrix, DefaultAllocator, Dim, Dyn, OMatrix, OVector};
+use nalgebra::{DMatrix, DVectorView, DVectorViewMut, DefaultAllocator, Dim, Dyn, OMatrix, OVector};
 use railfmu_fmi::state::{StateReader, StateWriter};
 
 const MAX_NEWTON: usize = 7;
@@ -49,7 +49,13 @@ where
     DefaultAllocator: Allocator<Dm, Dm>,
 {
     Full(Lu<Dm>),
-    SecondOrder { n: usize, lu: Lu<Dyn> },
+    /// `a_rows`: per column of A the rows from the first to the last that is not zero
+    /// (bodies couple through their elements only: A is about half zeros).
+    SecondOrder {
+        n: usize,
+        lu: Lu<Dyn>,
+        a_rows: Vec<(usize, usize)>,
+    },
 }
 
 impl<Dm: Dim> Factors<Dm>
@@ -171,7 +177,15 @@ where
                 // I − c B − c² A of the velocities (the module's comment of Factors).
                 let (a, b) = (self.jac.view((n, 0), (n, n)), self.jac.view((n, n), (n, n)));
                 let m = DMatrix::identity(n, n) - b * c - a * (c * c);
-                Lu::<Dyn>::new(m).map(|lu| Factors::SecondOrder { n, lu })
+                let a_rows = (0..n)
+                    .map(|j| {
+                        let column = a.column(j);
+                        let first = column.iter().position(|v| *v != 0.0).unwrap_or(0);
+                        let end = column.iter().rposition(|v| *v != 0.0).map_or(0, |i| i + 1);
+                        (first, end.max(first))
+                    })
+                    .collect();
+                Lu::<Dyn>::new(m).map(|lu| Factors::SecondOrder { n, lu, a_rows })
             }
             None => {
                 let (rows, _) = self.scale.shape_generic();
@@ -183,19 +197,42 @@ where
     }
 
     /// (I − c J)⁻¹ r with the factors of the last [`Self::factor`].
+    #[cfg(test)]
     pub fn solve(&self, r: &OVector<f64, Dm>) -> OVector<f64, Dm> {
+        let mut out = r.clone();
+        self.solve_in_place(&mut out);
+        out
+    }
+
+    /// [`Self::solve`] overwriting r with the solution, without allocating: the
+    /// reduced system's right-hand side r_v + c (A r_p + C r_s) is formed in r_v, solved
+    /// there, and δp = r_p + c δv added in r_p.
+    pub fn solve_in_place(&self, r: &mut OVector<f64, Dm>) {
         let (c, factors) = self.lu.as_ref().expect("factorised");
         match factors {
-            Factors::Full(lu) => lu.solve(r),
-            Factors::SecondOrder { n, lu } => {
+            Factors::Full(lu) => lu.solve_in_place(r.as_mut_slice()),
+            Factors::SecondOrder { n, lu, a_rows } => {
                 let n = *n;
-                let (rp, rv, rs) = (r.rows(0, n), r.rows(n, n), r.rows(2 * n, r.len() - 2 * n));
-                let rhs = rv + (self.jac.view((n, 0), (n, n)) * rp + self.jac.view((n, 2 * n), (n, rs.len())) * rs) * *c;
-                let dv = lu.solve(&rhs);
-                let mut out = r.clone();
-                out.rows_mut(n, n).copy_from(&dv);
-                out.rows_mut(0, n).axpy(*c, &dv, 1.0);
-                out
+                let dim = r.len();
+                let (p, rest) = r.as_mut_slice().split_at_mut(n);
+                let (v, s) = rest.split_at_mut(n);
+                let jac = self.jac.as_slice();
+                // c A r_p by columns, within each column's nonzero rows; then c C r_s.
+                for (j, (&pj, &(first, end))) in p.iter().zip(a_rows).enumerate() {
+                    let x = *c * pj;
+                    if x != 0.0 {
+                        let column = &jac[j * dim + n + first..j * dim + n + end];
+                        for (vi, a) in v[first..end].iter_mut().zip(column) {
+                            *vi += a * x;
+                        }
+                    }
+                }
+                let rs = DVectorView::from_slice(s, s.len());
+                DVectorViewMut::from_slice(v, n).gemv(*c, &self.jac.view((n, 2 * n), (n, rs.len())), &rs, 1.0);
+                lu.solve_in_place(v);
+                for (pi, vi) in p.iter_mut().zip(v.iter()) {
+                    *pi += *c * vi;
+                }
             }
         }
     }
@@ -207,12 +244,13 @@ where
     /// at which the caller's step proposal reaches its largest ratio anyway, the
     /// filtered norm would give the same acceptance and proposal: the raw one is
     /// returned without the substitution (one of the two per step of a smooth run).
-    pub fn filtered_error(&self, raw: &OVector<f64, Dm>, x0: &OVector<f64, Dm>, x1: &OVector<f64, Dm>, rtol: f64, clamped_below: f64) -> f64 {
-        let unfiltered = self.norm(raw, x0, x1, rtol);
+    pub fn filtered_error(&self, mut raw: OVector<f64, Dm>, x0: &OVector<f64, Dm>, x1: &OVector<f64, Dm>, rtol: f64, clamped_below: f64) -> f64 {
+        let unfiltered = self.norm(&raw, x0, x1, rtol);
         if unfiltered <= 0.1 * clamped_below {
             return unfiltered;
         }
-        self.norm(&self.solve(raw), x0, x1, rtol)
+        self.solve_in_place(&mut raw);
+        self.norm(&raw, x0, x1, rtol)
     }
 
     /// The RMS norm of `v` in units of the tolerance at the larger of x0 and x1.
@@ -245,8 +283,12 @@ where
         self.theta = rate;
         for it in 0..MAX_NEWTON {
             self.stats.evaluations += 1;
-            let g = &y - sys.rhs(&y) * c - psi;
-            let dy = self.solve(&(-g));
+            // The correction −(y − c f(y) − ψ), solved in place.
+            let mut dy = sys.rhs(&y);
+            for ((d, yi), p) in dy.iter_mut().zip(y.iter()).zip(psi.iter()) {
+                *d = p - (yi - *d * c);
+            }
+            self.solve_in_place(&mut dy);
             y += &dy;
             let n = self.norm(&dy, x0, &y, rtol);
             if !n.is_finite() {

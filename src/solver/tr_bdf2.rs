@@ -179,7 +179,7 @@ where
             };
             let k3 = (&y3 - psi3) / hd;
             let est = (&k1 * (B[0] - BHAT[0]) + &k2 * (B[1] - BHAT[1]) + &k3 * (B[2] - BHAT[2])) * h;
-            let err = self.newton.filtered_error(&est, x, &y3, rtol, (0.9 / MAX_GROWTH).powi(3));
+            let err = self.newton.filtered_error(est, x, &y3, rtol, (0.9 / MAX_GROWTH).powi(3));
             if !err.is_finite() {
                 self.h = 0.25 * h;
                 if self.h < settings.min_step {
