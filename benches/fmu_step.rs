@@ -363,10 +363,10 @@ impl<'a> Instance<'a> {
     }
 
     /// SetupExperiment, set parameters/inputs, Enter/ExitInitializationMode.
-    fn initialize(&mut self, sets: &[(&str, Fmi2ValueReference, f64)], strings: &[(&str, Fmi2ValueReference, &str)]) -> Result<(), String> {
+    fn initialize(&mut self, tolerance: f64, sets: &[(&str, Fmi2ValueReference, f64)], strings: &[(&str, Fmi2ValueReference, &str)]) -> Result<(), String> {
         // SAFETY: live component.
         unsafe {
-            check("fmi2SetupExperiment", (self.api.setup_experiment)(self.c, FMI2_TRUE, 1e-6, 0.0, FMI2_FALSE, 0.0))?;
+            check("fmi2SetupExperiment", (self.api.setup_experiment)(self.c, FMI2_TRUE, tolerance, 0.0, FMI2_FALSE, 0.0))?;
             for &(name, vr, v) in sets {
                 self.set_real(&format!("fmi2SetReal({name} = {v})"), vr, v)?;
             }
@@ -575,7 +575,16 @@ struct Plan {
 
 /// The scenarios and targets of the model named by `model_identifier`.
 fn plan(model_identifier: &str) -> Plan {
-    let sc = |label, strings: Vec<(&'static str, &'static str)>, sets: Vec<(&'static str, f64)>, io, target| Scenario { label, sets, strings, io, target };
+    // The tolerance of each model's default experiment.
+    let tolerance = if model_identifier == "RailVehicle" { 1e-5 } else { 1e-6 };
+    let sc = |label, strings: Vec<(&'static str, &'static str)>, sets: Vec<(&'static str, f64)>, io, target| Scenario {
+        label,
+        sets,
+        strings,
+        io,
+        target,
+        tolerance,
+    };
     let disturbed = || vec![("init.y", 0.003)];
     if model_identifier == "RailVehicle" {
         return Plan {
@@ -614,6 +623,8 @@ fn plan(model_identifier: &str) -> Plan {
 }
 
 struct Scenario {
+    /// The tolerance given to fmi2SetupExperiment: the model's default experiment's.
+    tolerance: f64,
     /// Median real-time factor to reach (None: reported only).
     target: Option<f64>,
     label: &'static str,
@@ -645,7 +656,7 @@ fn run_once(
     let strings: Vec<(&str, Fmi2ValueReference, &str)> = sc.strings.iter().map(|&(n, v)| (n, md.var(n).expect("checked by caller").vr, v)).collect();
     let t0 = Instant::now();
     let mut inst = Instance::new(api, md, "wheelset_bench")?;
-    inst.initialize(&sets, &strings)?;
+    inst.initialize(sc.tolerance, &sets, &strings)?;
     let init_s = t0.elapsed().as_secs_f64();
 
     let steps = (sim_seconds / STEP).round() as u64;
@@ -698,7 +709,7 @@ struct Memory {
     state_size: Result<usize, String>,
 }
 
-fn measure_memory(api: &Api, md: &ModelDescription, n: usize) -> Result<Memory, String> {
+fn measure_memory(api: &Api, md: &ModelDescription, n: usize, tolerance: f64) -> Result<Memory, String> {
     let rss = || proc_status_kb("VmRSS").ok_or("cannot read VmRSS from /proc/self/status");
     let rss_before_kb = rss()?;
     let heap_before = heap_in_use();
@@ -707,7 +718,7 @@ fn measure_memory(api: &Api, md: &ModelDescription, n: usize) -> Result<Memory, 
     let mut instances = Vec::with_capacity(n);
     for i in 0..n {
         let mut inst = Instance::new(api, md, &format!("wheelset_{i}"))?;
-        inst.initialize(&[], &[])?;
+        inst.initialize(tolerance, &[], &[])?;
         // SAFETY: live, initialized component.
         check("fmi2DoStep", unsafe { (api.do_step)(inst.c, 0.0, STEP, FMI2_TRUE) })?;
         instances.push(inst);
@@ -814,7 +825,7 @@ fn bench() -> Result<(), String> {
 
     // ---- memory first, in a fresh heap (freed memory from earlier runs would be
     // reused and hide the cost of new instances) ----
-    let mem = measure_memory(&api, &md, n_inst)?;
+    let mem = measure_memory(&api, &md, n_inst, planned.first().map_or(1e-6, |sc| sc.tolerance))?;
 
     // ---- timing ----
     if let Ok(filter) = std::env::var("RAILFMU_BENCH_FILTER") {
