@@ -152,7 +152,7 @@ fn main() {
     run("  ECF-online, init.y = 3 mm", &[("init.y", Value::Real(0.003)), ("contact.formulation", s("ECF-online"))], seconds, 1e-3);
     run("  augmented, init.y = 3 mm", &[("init.y", Value::Real(0.003)), ("formulation", s("augmented"))], seconds, 1e-3);
     run("  ERRI-low irregularities", &[("track.irregularities", s("ERRI-low:seed=5:runin=0"))], seconds, 1e-3);
-    run("  FRA4 irregularities", &[("track.irregularities", s("FRA4:seed=1:runin=0"))], seconds, 1e-3);
+    run("  FRA4 irregularities, 50 m run-in", &[("track.irregularities", s("FRA4:seed=1"))], seconds, 1e-3);
     run("  augmented, ERRI-low irregularities", &[("track.irregularities", s("ERRI-low:seed=5:runin=0")), ("formulation", s("augmented"))], seconds, 1e-3);
     run("two-axle wagon, init.y = 3 mm", &[("vehicle.file", s("vehicles/two_axle_wagon.json")), ("init.y", Value::Real(0.003))], seconds, 1e-3);
 }
