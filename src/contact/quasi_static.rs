@@ -36,6 +36,15 @@
 //!   the force is what makes this converge on a flange: at saturation k = ±μ exactly,
 //!   while holding F would iterate N ← (Q − F sin δ)/cos δ, F ← μN with the factor
 //!   −μ tan δ, which diverges beyond μ tan δ = 1 (δ = 70°, μ = 0.5: 1.37).
+//! - Folds: on a steep flank the equilibrium can have more than one solution at one
+//!   displacement, every one of them exact: the flank point's ratio k decides how
+//!   much of the load its normal force carries, that decides the pose, and on a
+//!   nearly conformal flank the pose moves the point and its ellipse, hence the law's
+//!   k. S1002/UIC60 at 1:40 has two stable ratios and an unstable one between at
+//!   6.3500 mm (0.019, 0.068, 0.099), one at 6.3516 mm: a fold, where the branch
+//!   continued from the centre ends and the forces jump. The iteration starts from
+//!   k = 0 at every displacement, whatever the guess: it settles on the branch of
+//!   smallest ratio, the one continued from the centre, where that branch contracts.
 //! - Contact jumps: where a point jumps along the profile (a flat, nearly conformal
 //!   valley of the gap such as S1002's R13 flange root on UIC60's R13 gauge corner,
 //!   whose Hertz point slides across and leaves it with a finite force), a wheel's
@@ -178,7 +187,7 @@ impl fmt::Display for Unsolved {
             Unsolved::Rolling(side) => write!(f, "no free-rolling speed of the {side} within ±50 % of V/r"),
             Unsolved::FixedPoint(miss) => write!(
                 f,
-                "creep and normal forces did not settle in 50 passes of the fixed point on the traction ratios \
+                "creep and normal forces did not settle in 80 passes of the fixed point on the traction ratios \
                  ({miss:.3} N from the loads)"
             ),
         }
@@ -384,16 +393,24 @@ fn balance_by_heights(
     let det = dl - dr;
     // Moving t along (−∂g_other/∂φ, 1)/det raises this wheel's lowest point by t.
     let along = |pose: Pose, other: f64, det: f64, t: f64| Pose { z: pose.z - other * t / det, roll: pose.roll + t / det, ..pose };
+    let mut right_settled = false;
     for _ in 0..100 {
         let (tl, left) = wheel_height(|t| excess(1.0, along(pose, dr, det, t)), op.load, 0.0).ok_or(Unsolved::Height("left"))?;
         pose = along(pose, dr, det, tl);
         let (tr, right) = wheel_height(|t| excess(-1.0, along(pose, dl, -det, t)), op.load, 0.0).ok_or(Unsolved::Height("right"))?;
         pose = along(pose, dl, -det, tr);
         // A tenth of a nanometre: the noise of the refined points' gaps, about
-        // 0.1 N of a loaded wheel's force.
-        if tl.abs().max(tr.abs()) < 1e-10 {
+        // 0.1 N of a loaded wheel's force. The left wheel may keep moving by a few
+        // nanometres while the right stays put: its height sits on a jump whose
+        // place along the height shifts with the last digits of the pose (a flat
+        // valley whose minimum comes and goes), and its bisection shares the load
+        // across the jump wherever it lies; two sweeps in a row that leave the
+        // right wheel balanced are the balance then (6.295 mm on S1002/UIC60 at
+        // 1:40 alternated by ±4.4 nm on the left, 0.03 nm on the right).
+        if tr.abs() < 1e-10 && (tl.abs() < 1e-10 || right_settled) {
             return Ok((pose, [left, right]));
         }
+        right_settled = tr.abs() < 1e-10;
     }
     let (fl, _) = excess(1.0, pose);
     let (fr, _) = excess(-1.0, pose);
@@ -432,9 +449,14 @@ fn start(pair: &WheelRailPair, y: f64, op: &Operating, options: &SearchOptions, 
 }
 
 /// The pose at which both wheels carry their load by their normal forces alone (no
-/// creep forces: a wheelset at rest); None without contact or when Newton stalls.
+/// creep forces: a wheelset at rest), by [`balance`]: where a contact point jumps
+/// (S1002/UIC60 at 1:40, 6.25–6.30 mm) Newton stalls and the heights are bisected
+/// onto the jump; the points returned are the search's at that pose. None without
+/// contact or when both fail.
 pub fn loaded_pose(pair: &WheelRailPair, y: f64, op: &Operating, options: &SearchOptions) -> Option<(Pose, WheelPoints, WheelPoints)> {
-    newton(pair, op, options, &[Vec::new(), Vec::new()], start(pair, y, op, options, None)?).ok()
+    let (pose, _) = balance(pair, op, options, &[Vec::new(), Vec::new()], start(pair, y, op, options, None)?, &mut false).ok()?;
+    let (l, r) = wheelset_minima(pair, &pose, options);
+    Some((pose, l, r))
 }
 
 /// Creepages of a contact point of side s at axle angular velocity `spin`.
@@ -486,6 +508,73 @@ fn root(mut moment: impl FnMut(f64) -> f64, w0: f64) -> Option<f64> {
     Some(w)
 }
 
+/// One pass of the fixed point: the pose at which each wheel carries its load by (1)
+/// with the traction ratios held ([`balance`] from `pose`), its normal forces and
+/// ellipses, the free-rolling angular velocity, and the creep law's forces there.
+#[allow(clippy::too_many_arguments)]
+fn forces_with_ratios(
+    pair: &WheelRailPair,
+    op: &Operating,
+    rolling: Rolling,
+    options: &SearchOptions,
+    traction: &[Traction; 2],
+    pose: Pose,
+    newton_stalled: &mut bool,
+    creep: &mut impl FnMut(&Ellipse, f64, &Creepage) -> CreepForce,
+) -> Result<QuasiStatic, Unsolved> {
+    let (pose, [l, r]) = balance(pair, op, options, traction, pose, newton_stalled)?;
+    let h0 = pair.reference_height();
+    let centre = Vector3::new(0.0, pose.y, h0 + pose.z);
+    let (sy, cy) = pose.yaw.sin_cos();
+    let (sr, cr) = pose.roll.sin_cos();
+    let axle = Vector3::new(-sy * cr, cy * cr, sr);
+    // The ellipse of each point at its (possibly shared) normal force.
+    let ellipses = |pts: Loaded| -> Vec<(ContactPoint, f64, Ellipse)> {
+        pts.into_iter()
+            .map(|(p, n)| {
+                let (a, b) = p.curvature.relative();
+                (p, n, Hertz::ellipse(n, a, b, op.wheel, op.rail))
+            })
+            .collect()
+    };
+    let sides = [(ellipses(l), 1.0), (ellipses(r), -1.0)];
+    for ((pts, _), side) in sides.iter().zip(["left", "right"]) {
+        if pts.is_empty() {
+            return Err(Unsolved::NoContact(side));
+        }
+    }
+    // One wheel at angular velocity Ω: its loaded points and creep moment about the axle.
+    let mut wheel = |side: usize, spin: f64| -> (LoadedWheel, f64) {
+        let (pts, s) = &sides[side];
+        let mut moment = 0.0;
+        let points = pts
+            .iter()
+            .map(|(p, n, e)| {
+                let c = creepage(&pose, h0, p, *s, op.speed, spin);
+                let f = creep(e, *n, &c);
+                let normal = p.normal(*s);
+                let tangential = Vector3::x() * f.fx + normal.cross(&Vector3::x()) * f.fy;
+                moment += (p.position - centre).cross(&tangential).dot(&axle) + f.mz * normal.dot(&axle);
+                LoadedPoint { point: *p, normal: *n, ellipse: *e, creepage: c, creep: f, force: normal * *n + tangential }
+            })
+            .collect();
+        (LoadedWheel { points }, moment)
+    };
+    let radius = |side: usize| sides[side].0[0].0.radius;
+    let spin = match rolling {
+        Rolling::Axle => {
+            let w = root(|w| wheel(0, w).1 + wheel(1, w).1, op.speed / (0.5 * (radius(0) + radius(1)))).ok_or(Unsolved::Rolling("axle"))?;
+            (w, w)
+        }
+        Rolling::Independent => (
+            root(|w| wheel(0, w).1, op.speed / radius(0)).ok_or(Unsolved::Rolling("left wheel"))?,
+            root(|w| wheel(1, w).1, op.speed / radius(1)).ok_or(Unsolved::Rolling("right wheel"))?,
+        ),
+    };
+    let (left, right) = (wheel(0, spin.0).0, wheel(1, spin.1).0);
+    Ok(QuasiStatic { pose, spin, left, right })
+}
+
 /// The quasi-static, freely rolling wheelset at lateral displacement y; `guess` is
 /// where the constraint contact that starts the solve begins its Newton (the
 /// constraint pose of a neighbouring y, or of this y at zero yaw: far out on a flange
@@ -502,61 +591,12 @@ pub fn solve(
     mut creep: impl FnMut(&Ellipse, f64, &Creepage) -> CreepForce,
 ) -> Result<QuasiStatic, Unsolved> {
     let mut pose = start(pair, y, op, options, guess).ok_or(Unsolved::Constraint)?;
-    let h0 = pair.reference_height();
     let mut traction: [Traction; 2] = [Vec::new(), Vec::new()];
     let mut miss = f64::INFINITY;
     let mut newton_stalled = false;
-    for pass in 0..50 {
-        let (p, [l, r]) = balance(pair, op, options, &traction, pose, &mut newton_stalled)?;
+    for pass in 0..80 {
+        let QuasiStatic { pose: p, spin, left, right } = forces_with_ratios(pair, op, rolling, options, &traction, pose, &mut newton_stalled, &mut creep)?;
         pose = p;
-        let centre = Vector3::new(0.0, pose.y, h0 + pose.z);
-        let (sy, cy) = pose.yaw.sin_cos();
-        let (sr, cr) = pose.roll.sin_cos();
-        let axle = Vector3::new(-sy * cr, cy * cr, sr);
-        // The ellipse of each point at its (possibly shared) normal force.
-        let ellipses = |pts: Loaded| -> Vec<(ContactPoint, f64, Ellipse)> {
-            pts.into_iter()
-                .map(|(p, n)| {
-                    let (a, b) = p.curvature.relative();
-                    (p, n, Hertz::ellipse(n, a, b, op.wheel, op.rail))
-                })
-                .collect()
-        };
-        let sides = [(ellipses(l), 1.0), (ellipses(r), -1.0)];
-        for ((pts, _), side) in sides.iter().zip(["left", "right"]) {
-            if pts.is_empty() {
-                return Err(Unsolved::NoContact(side));
-            }
-        }
-        // One wheel at angular velocity Ω: its loaded points and creep moment about the axle.
-        let mut wheel = |side: usize, spin: f64| -> (LoadedWheel, f64) {
-            let (pts, s) = &sides[side];
-            let mut moment = 0.0;
-            let points = pts
-                .iter()
-                .map(|(p, n, e)| {
-                    let c = creepage(&pose, h0, p, *s, op.speed, spin);
-                    let f = creep(e, *n, &c);
-                    let normal = p.normal(*s);
-                    let tangential = Vector3::x() * f.fx + normal.cross(&Vector3::x()) * f.fy;
-                    moment += (p.position - centre).cross(&tangential).dot(&axle) + f.mz * normal.dot(&axle);
-                    LoadedPoint { point: *p, normal: *n, ellipse: *e, creepage: c, creep: f, force: normal * *n + tangential }
-                })
-                .collect();
-            (LoadedWheel { points }, moment)
-        };
-        let radius = |side: usize| sides[side].0[0].0.radius;
-        let spin = match rolling {
-            Rolling::Axle => {
-                let w = root(|w| wheel(0, w).1 + wheel(1, w).1, op.speed / (0.5 * (radius(0) + radius(1)))).ok_or(Unsolved::Rolling("axle"))?;
-                (w, w)
-            }
-            Rolling::Independent => (
-                root(|w| wheel(0, w).1, op.speed / radius(0)).ok_or(Unsolved::Rolling("left wheel"))?,
-                root(|w| wheel(1, w).1, op.speed / radius(1)).ok_or(Unsolved::Rolling("right wheel"))?,
-            ),
-        };
-        let (left, right) = (wheel(0, spin.0).0, wheel(1, spin.1).0);
         // (1) with the law's forces at these normal forces: done when both loads hold.
         miss = (left.force().z - op.load).abs().max((right.force().z - op.load).abs());
         // The bisected heights settle to a tenth of a nanometre, about 0.1 N of a
@@ -567,8 +607,14 @@ pub fn solve(
         }
         // After ten passes the new ratios are averaged with the held ones: where the
         // load is shared across a jump, the share and the ratios can alternate
-        // between two states, and the mean damps the cycle.
-        let damping = if pass < 10 { 0.0 } else { 0.5 };
+        // between two states, and the mean damps the cycle; after thirty, with more
+        // weight on the held ones, for a ratio on which the law's ratio falls steeply
+        // (slopes to −4: S1002/UIC60 at 1:40, 6.4938 mm, near a fold).
+        let damping = match pass {
+            0..10 => 0.0,
+            10..30 => 0.5,
+            _ => 0.8,
+        };
         let ratios = |w: &LoadedWheel, held: &Traction| {
             w.points.iter().map(|p| (p.point.wheel_y, (1.0 - damping) * p.creep.fy / p.normal + damping * ratio(held, p.point.wheel_y))).collect()
         };
@@ -685,15 +731,71 @@ mod tests {
         jumped(&carrying(&a.left, load), &carrying(&b.left, load)) || jumped(&carrying(&a.right, load), &carrying(&b.right, load))
     }
 
+    /// The equilibria at y near the solved `q` along the one unknown that selects
+    /// between them, the traction ratio k = Fs/N of the flanging wheel's main point
+    /// (the other points' ratios held at q's): the zeros of G(k) − k, where G(k) is
+    /// the creep law's ratio at the point once the wheels carry their loads by (1)
+    /// with k held ([`forces_with_ratios`]), over |k| ≤ 0.2 in steps of 0.005 (a
+    /// twentieth of the solved ratios on the flank, about 0.1), on the side of q's ratio.
+    /// Returns the zeros, interpolated, and q's own ratio.
+    fn equilibria(pair: &WheelRailPair, q: &QuasiStatic) -> (Vec<f64>, f64) {
+        let (op, options) = (op(), SearchOptions::default());
+        let law = polach(&op);
+        let mut creep = |e: &Ellipse, n: f64, c: &Creepage| law(e, n, c);
+        let angle = |w: &LoadedWheel| w.main().map_or(0.0, |p| p.point.sin_angle);
+        let side = if angle(&q.left) >= angle(&q.right) { 0 } else { 1 };
+        let wheels = [&q.left, &q.right];
+        let main = *wheels[side].main().unwrap();
+        let solved_k = main.creep.fy / main.normal;
+        let sign = if solved_k < 0.0 { -1.0 } else { 1.0 };
+        let held: [Traction; 2] = [0, 1].map(|i| wheels[i].points.iter().map(|p| (p.point.wheel_y, p.creep.fy / p.normal)).collect());
+        let mut zeros = Vec::new();
+        let mut last: Option<(f64, f64)> = None;
+        for i in 0..=40 {
+            let k = sign * 0.005 * i as f64;
+            let mut traction = held.clone();
+            for (y, r) in traction[side].iter_mut() {
+                if (*y - main.point.wheel_y).abs() < 3e-3 {
+                    *r = k;
+                }
+            }
+            let Ok(r) = forces_with_ratios(pair, &op, Rolling::Axle, &options, &traction, q.pose, &mut false, &mut creep) else {
+                last = None;
+                continue;
+            };
+            let p = [&r.left, &r.right][side].main().unwrap();
+            let miss = p.creep.fy / p.normal - k;
+            if let Some((k0, m0)) = last {
+                if (m0 > 0.0) != (miss > 0.0) {
+                    zeros.push(k0 - m0 * (k - k0) / (miss - m0));
+                }
+            }
+            last = Some((k, miss));
+        }
+        (zeros, solved_k)
+    }
+
+    /// A fold between the solved rows a and b: at one of them the traction ratio of
+    /// the flanging point has more than one equilibrium.
+    fn fold(pair: &WheelRailPair, a: &QuasiStatic, b: &QuasiStatic) -> bool {
+        let ends = [equilibria(pair, a), equilibria(pair, b)];
+        eprintln!("fold candidate at {:.5}–{:.5} mm: equilibria {:?}, {:?}", a.pose.y * 1e3, b.pose.y * 1e3, ends[0], ends[1]);
+        ends.iter().any(|(zeros, _)| zeros.len() > 1)
+    }
+
+    /// A fold found by refining: the interval of y [m] and the jump of a force there [N].
+    type Fold = (f64, f64, f64);
+
     /// Solves every y of the grid, marching the constraint contact's start outwards
     /// from the centre as `railfmu contact` does; panics on a row without an
     /// equilibrium. With `refine`, between neighbouring rows without a jump, a force
     /// that changes by more than 5 kN is checked for continuity by halving the interval five times
     /// (following the half with the larger change): a continuous force's change
-    /// shrinks with the interval (to 1/32 where it is smooth), a hidden jump's stays.
+    /// shrinks with the interval (to 1/32 where it is smooth), a hidden jump's stays,
+    /// and a jump that stays must be a fold of the equilibrium ([`fold`]).
     /// Returns the number of jumps, the largest change between rows otherwise, and
-    /// the number of refining solves that failed.
-    fn grid(name: &str, pair: &WheelRailPair, ys: &[f64], refine: bool) -> (usize, f64, usize) {
+    /// the folds found by refining.
+    fn grid(name: &str, pair: &WheelRailPair, ys: &[f64], refine: bool) -> (usize, f64, Vec<Fold>) {
         let mut order: Vec<usize> = (0..ys.len()).collect();
         order.sort_by(|&i, &j| ys[i].abs().total_cmp(&ys[j].abs()));
         let mut rows: Vec<Option<QuasiStatic>> = vec![None; ys.len()];
@@ -704,7 +806,7 @@ mod tests {
             rows[i] = Some(q);
         }
         let rows: Vec<QuasiStatic> = rows.into_iter().map(Option::unwrap).collect();
-        let (mut jumps, mut steepest, mut off_grid) = (0, 0.0_f64, 0);
+        let (mut jumps, mut steepest, mut folds) = (0, 0.0_f64, Vec::new());
         for (i, (a, b)) in rows.iter().zip(&rows[1..]).enumerate() {
             if jump(a, b) {
                 jumps += 1;
@@ -719,13 +821,8 @@ mod tests {
             let mut last = first;
             for _ in 0..5 {
                 let y = 0.5 * (lo.0 + hi.0);
-                let Ok(mid) = solved(name, pair, y, Some(lo.1.pose)).inspect_err(|e| eprintln!("off the grid: {e}")) else {
-                    // Off the grid, a few points of the flange root still fail (the
-                    // fixed point cycles); counted, at most two per pair below.
-                    off_grid += 1;
-                    last = 0.0;
-                    break;
-                };
+                // Off the grid too every row converges.
+                let mid = solved(name, pair, y, Some(lo.1.pose)).unwrap_or_else(|e| panic!("off the grid: {e}"));
                 if jump(&lo.1, &mid) || jump(&mid, &hi.1) {
                     last = 0.0; // the contact point jumps inside the interval after all
                     break;
@@ -737,14 +834,17 @@ mod tests {
                 }
                 last = change(&lo.1, &hi.1);
             }
-            assert!(
-                last < 0.2 * first,
-                "{name}: a force jumps by {last:.0} N of {first:.0} N between y = {} and {} without a jump of the contact point",
-                lo.0,
-                hi.0
-            );
+            if last >= 0.2 * first {
+                assert!(
+                    fold(pair, &lo.1, &hi.1),
+                    "{name}: a force jumps by {last:.0} N of {first:.0} N between y = {} and {} without a jump of the contact point or a fold",
+                    lo.0,
+                    hi.0
+                );
+                folds.push((lo.0, hi.0, last));
+            }
         }
-        (jumps, steepest, off_grid)
+        (jumps, steepest, folds)
     }
 
     #[test]
@@ -777,7 +877,7 @@ mod tests {
         } else {
             eprintln!("note: EN 15302 pairs skipped (../shared absent, or a debug build)");
         }
-        let results: Vec<(usize, f64, usize)> = std::thread::scope(|scope| {
+        let results: Vec<(usize, f64, Vec<Fold>)> = std::thread::scope(|scope| {
             let handles: Vec<_> = pairs.iter().map(|(name, pair)| scope.spawn(|| grid(name, pair, &ys, false))).collect();
             handles.into_iter().map(|h| h.join().unwrap()).collect()
         });
@@ -790,16 +890,70 @@ mod tests {
         }
     }
 
+    /// Refining the grid finds where the forces jump without a contact point moving:
+    /// S1002/UIC60 at 1:40 has two such places on the flank, each a fold of the
+    /// creep–normal-force equilibrium (three traction ratios of the flank point at one
+    /// end, two stable and an unstable one between): 6.3500–6.3516 mm (ratios 0.019,
+    /// 0.068, 0.099 at 6.3500 mm; the solve's branch, 0.019, ends there, 24 kN of the
+    /// flank's normal force) and 6.4938–6.4953 mm (15.5 kN). Any other jump of a force
+    /// that stays as the interval shrinks fails the test. A debug build (CI) refines
+    /// 6.0–6.6 mm only.
     #[test]
-    #[ignore = "known open: at y = −6.35 mm (S1002/UIC60 1:40) the flank point's forces change by 24 kN within 1.6 µm of y without the point moving by a millimetre (two equilibria there, Newton's and the shared one)"]
-    fn loaded_forces_are_continuous_between_jumps_on_refinement() {
+    fn loaded_forces_are_continuous_between_jumps_on_refinement_except_at_folds() {
         let wheel = crate::profile::builtin("S1002").unwrap();
         let rail = crate::profile::builtin("UIC60").unwrap();
         let setup = Setup { inclination: 0.025, gauge: 1.435, gauge_height: 0.014, flange_back: 1.360, ..Setup::default() };
         let pair = WheelRailPair::symmetric(wheel, &rail, setup).unwrap();
-        let ys: Vec<f64> = (0..=80).map(|i| 4e-3 + 5e-5 * i as f64).collect();
-        let (_, _, off_grid) = grid("S1002/UIC60 1:40", &pair, &ys, true);
-        assert!(off_grid <= 2, "{off_grid} refining solves failed");
+        let (lo, n) = if cfg!(debug_assertions) { (6e-3, 12) } else { (4e-3, 80) };
+        let ys: Vec<f64> = (0..=n).map(|i| lo + 5e-5 * i as f64).collect();
+        let (_, _, folds) = grid("S1002/UIC60 1:40", &pair, &ys, true);
+        eprintln!("folds (from, to, jump of a force): {folds:?}");
+        assert_eq!(folds.len(), 2, "{folds:?}");
+        for ((a, b, jump), (near, size)) in folds.iter().zip([(6.35e-3, 2.4e4), (6.494e-3, 1.5e4)]) {
+            assert!((a - near).abs() < 2e-6 && b - a < 2e-6 && (jump - size).abs() < 0.1 * size, "{folds:?}");
+        }
+    }
+
+    /// Off the 0.05 mm grid: every row of a 5 µm grid over 4–8 mm converges for
+    /// S1002/UIC60 at 1:40 and 1:20 (1602 solves, some 10 s in release: run with
+    /// --ignored). The row that failed before, 6.295 mm at 1:40 (the bisection of the
+    /// left wheel's height alternated across a jump), runs in CI below.
+    #[test]
+    #[ignore = "1602 solves; a release build takes about 10 s"]
+    fn loaded_equilibrium_on_a_5_micrometre_grid() {
+        let uic60 = crate::profile::builtin("UIC60").unwrap();
+        for inclination in [0.025, 0.05] {
+            let setup = Setup { inclination, gauge: 1.435, gauge_height: 0.014, flange_back: 1.360, ..Setup::default() };
+            let pair = WheelRailPair::symmetric(crate::profile::builtin("S1002").unwrap(), &uic60, setup).unwrap();
+            let name = format!("S1002/UIC60 at {inclination}");
+            let mut guess = None;
+            let failed: Vec<String> = (0..=800)
+                .filter_map(|i| match solved(&name, &pair, 4e-3 + 5e-6 * i as f64, guess) {
+                    Ok(q) => {
+                        guess = Some(q.pose);
+                        None
+                    }
+                    Err(e) => Some(e),
+                })
+                .collect();
+            assert!(failed.is_empty(), "{failed:#?}");
+        }
+    }
+
+    #[test]
+    fn loaded_equilibrium_where_the_height_bisection_alternated() {
+        let setup = Setup { inclination: 0.025, gauge: 1.435, gauge_height: 0.014, flange_back: 1.360, ..Setup::default() };
+        let pair = WheelRailPair::symmetric(crate::profile::builtin("S1002").unwrap(), &crate::profile::builtin("UIC60").unwrap(), setup).unwrap();
+        let q = solved("S1002/UIC60 1:40", &pair, 6.295e-3, None).unwrap();
+        // The flank carries the left wheel: at 70° its normal force is near
+        // Q/(cos δ + k sin δ) with the solved ratio.
+        let main = q.left.main().unwrap();
+        let k = main.creep.fy / main.normal;
+        let expected = 50e3 / (main.point.cos_angle + k * main.point.sin_angle);
+        assert!(main.point.sin_angle > 0.9 && (q.left.normal() - expected).abs() < 0.05 * expected, "{} vs {expected}", q.left.normal());
+        // The Wheelset FMU's static start there (no creep forces) balances as well.
+        let (pose, l, r) = loaded_pose(&pair, 6.295e-3, &op(), &SearchOptions::default()).unwrap();
+        assert!(l.lowest().unwrap().gap < 0.0 && r.lowest().unwrap().gap < 0.0 && pose.roll > 0.0);
     }
 
     #[test]
