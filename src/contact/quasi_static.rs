@@ -44,7 +44,10 @@
 //!   6.3500 mm (0.019, 0.068, 0.099), one at 6.3516 mm: a fold, where the branch
 //!   continued from the centre ends and the forces jump. The iteration starts from
 //!   k = 0 at every displacement, whatever the guess: it settles on the branch of
-//!   smallest ratio, the one continued from the centre, where that branch contracts.
+//!   smallest ratio, the one continued from the centre, where that branch contracts
+//!   (not within the last micrometres before a fold, where it barely does: at
+//!   6.4953 mm the ratios 0.0948 and 0.0952 are about to merge and the solve takes
+//!   the third, 0.159).
 //! - Contact jumps: where a point jumps along the profile (a flat, nearly conformal
 //!   valley of the gap such as S1002's R13 flange root on UIC60's R13 gauge corner,
 //!   whose Hertz point slides across and leaves it with a finite force), a wheel's
