@@ -9,7 +9,7 @@
 
 use crate::contact::hertz::Material;
 use crate::creep::Law;
-use crate::multibody::augmented::{Augmented, PER_BODY};
+use crate::multibody::augmented::Augmented;
 use crate::multibody::body::{Coords, Role, PITCH, ROLL, S, Y, YAW, Z};
 use crate::multibody::criteria::{nadal, prudhomme, SlidingMean};
 use crate::multibody::file::{ContactEntry, VehicleFile};
@@ -529,18 +529,7 @@ impl Derived {
     fn scale(&self) -> DVector<f64> {
         let v = &self.vehicle;
         if self.augmented.is_some() {
-            // Per body: position 0.1 mm, Euler parameters 1e-4, velocity 10 mm/s,
-            // angular velocity 10 mrad/s (the wheelsets' spin 1 rad/s); the station 1 m.
-            let mut s = DVector::from_element(Augmented::len(v), 1e-4);
-            for (b, body) in v.bodies.iter().enumerate() {
-                let o = PER_BODY * b;
-                for k in o + 7..o + 13 {
-                    s[k] = if body.role == Role::Wheelset && k >= o + 10 { 1.0 } else { 1e-2 };
-                }
-            }
-            let last = s.len() - 1;
-            s[last] = 1.0;
-            return s;
+            return Augmented::scale(v);
         }
         let n = v.n_free();
         // 0.1 mm and 0.1 mrad, 10 mm/s and 10 mrad/s (× rtol); the station 1 m.
@@ -838,7 +827,7 @@ impl Model for RailVehicle {
         x = v.seat_on_rails(&x, speed);
         if d.augmented.is_some() {
             let e = v.evaluate(&x, &Inputs::rolling(speed, v.wheelsets.len())).map_err(|e| format!("the initial state is not valid: {e}"))?;
-            x = Augmented::state_of(&e, v.station(&x));
+            x = Augmented::state_of(v, &e, v.station(&x));
         }
         let inputs = self.inputs(values, &d, &x);
         let e = d.evaluate(&x, &inputs).map_err(|e| format!("the initial state is not valid: {e}"))?;

@@ -6,7 +6,13 @@
 //! Per body the state is (R, p, Ṙ, ω), ω the absolute angular velocity; the
 //! Newton–Euler equations m R̈ = F + Σ reactions and I_g ω̇ + ω × I_g ω = τ + Σ moments
 //! hold in global components, and ṗ = ½ (0, ω) ⊗ p. The Euler-parameter constraint
-//! pᵀp = 1 is kept by the kinematic stabilisation ṗ += k (1 − pᵀp) p. The constraints:
+//! pᵀp = 1 is kept by the kinematic stabilisation ṗ += k (1 − pᵀp) p. A wheelset's
+//! Euler parameters are those of its axle frame, which turns with the wheelset but
+//! for the spin, and the spin angle θ about the axle is a state of its own, as the
+//! embedding's pitch coordinate: A_b = A(p) R_y(θ), θ̇ = ωᵀe and ṗ = ½ (0, ω − (ωᵀe) e) ⊗ p
+//! with e = A(p) ŷ the axle. Spinning Euler parameters would oscillate at half the
+//! spin rate (33 rad/s at 30 m/s), and the error control would hold the step to the
+//! spin angle's accuracy, which acts on nothing. The constraints:
 //! - the prescribed forward motion (`longitudinal = prescribed`; with `free` each
 //!   body's station is the foot of its centre of gravity on the track, found by
 //!   Newton's method, and no constraint holds it): each body's centre of gravity stays in the normal
@@ -28,14 +34,15 @@
 //! outputs and the contact geometry, so both formulations report the same
 //! quantities, and on the same vehicle they give the same response (a test).
 
-use super::body::{Coords, Motion, Wrench, ROLL, S, Y, YAW, Z};
+use super::body::{Coords, Motion, Role, Wrench, PITCH, ROLL, S, Y, YAW, Z};
 use super::element::ContactOutputs;
 use super::vehicle::{Evaluation, Inputs, Vehicle};
 use crate::catenary::sparse::{Assembly, LuPattern};
 use nalgebra::{DVector, Matrix3, Quaternion, UnitQuaternion, Vector3};
 use std::cell::RefCell;
 
-/// State entries per body: R, p, Ṙ, ω.
+/// State entries per body: R, p, Ṙ, ω (then each wheelset's spin angle, then the
+/// reference station).
 pub const PER_BODY: usize = 13;
 /// Baumgarte's rate α [1/s]: constraint violations decay as (1 + αt) e^(−αt), within
 /// a few milliseconds, so that a flange impact or the kink of a cant ramp, which the
@@ -68,7 +75,7 @@ impl std::fmt::Debug for Augmented {
 /// and the rate of its Euler parameters.
 type BodyState = (Vector3<f64>, UnitQuaternion<f64>, Vector3<f64>, Vector3<f64>, Quaternion<f64>);
 
-/// The absolute state of body b in x.
+/// The absolute state of body b in x (for a wheelset p is its axle frame's).
 fn body_state(x: &DVector<f64>, b: usize) -> BodyState {
     let o = PER_BODY * b;
     let r = Vector3::new(x[o], x[o + 1], x[o + 2]);
@@ -76,6 +83,27 @@ fn body_state(x: &DVector<f64>, b: usize) -> BodyState {
     let v = Vector3::new(x[o + 7], x[o + 8], x[o + 9]);
     let w = Vector3::new(x[o + 10], x[o + 11], x[o + 12]);
     (r, UnitQuaternion::from_quaternion(raw), v, w, raw)
+}
+
+/// The state index of each body's spin angle: Some for the wheelsets, in body order
+/// after all bodies' entries.
+fn spin_slots(v: &Vehicle) -> Vec<Option<usize>> {
+    let mut next = PER_BODY * v.bodies.len();
+    v.bodies
+        .iter()
+        .map(|b| {
+            (b.role == Role::Wheelset).then(|| {
+                next += 1;
+                next - 1
+            })
+        })
+        .collect()
+}
+
+/// R_y(θ), the spin about the axle.
+fn spin_rotation(theta: f64) -> Matrix3<f64> {
+    let (s, c) = theta.sin_cos();
+    Matrix3::new(c, 0.0, s, 0.0, 1.0, 0.0, -s, 0.0, c)
 }
 
 /// The angle axes of A_r = R_z(ψ) R_x(φ) R_y(θ) in track components: columns e_φ, e_θ, e_ψ.
@@ -88,16 +116,52 @@ fn angle_axes(roll: f64, yaw: f64) -> Matrix3<f64> {
 impl Augmented {
     /// The number of state entries for a vehicle.
     pub fn len(vehicle: &Vehicle) -> usize {
-        PER_BODY * vehicle.bodies.len() + 1
+        PER_BODY * vehicle.bodies.len() + spin_slots(vehicle).iter().flatten().count() + 1
+    }
+
+    /// Absolute error scales of the state (× rtol): per body position 0.1 mm, Euler
+    /// parameters 1e-4, velocity 10 mm/s, angular velocity 10 mrad/s (a wheelset's 1 rad/s,
+    /// its spin included); the spin angles, which act on nothing, 1000 rad as the
+    /// embedding's; the station 1 m. The vertical velocity of a wheelset on the
+    /// constraint contact follows from its lateral motion, ż = z′ ẏ (the embedding's
+    /// dependent coordinate, whose error it does not test), and Baumgarte's term holds
+    /// it there: 1 m/s. Tested at 10 mm/s it held the steps of a hunting transient to
+    /// a fifth of a millisecond through the third derivative of the contact table's z(y).
+    pub fn scale(v: &Vehicle) -> DVector<f64> {
+        let mut s = DVector::from_element(Augmented::len(v), 1e-4);
+        for (b, body) in v.bodies.iter().enumerate() {
+            let o = PER_BODY * b;
+            for k in o + 7..o + 13 {
+                s[k] = if body.role == Role::Wheelset && k >= o + 10 { 1.0 } else { 1e-2 };
+            }
+        }
+        for w in v.wheelsets.iter().filter(|w| !w.is_elastic()) {
+            s[PER_BODY * w.body + 9] = 1.0;
+        }
+        for k in spin_slots(v).into_iter().flatten() {
+            s[k] = 1e3;
+        }
+        let last = s.len() - 1;
+        s[last] = 1.0;
+        s
     }
 
     /// The absolute state of the bodies of an evaluation of the embedding (the same
     /// configuration and motion) at reference station `station`.
-    pub fn state_of(e: &Evaluation, station: f64) -> DVector<f64> {
-        let mut x = DVector::zeros(PER_BODY * e.motions.len() + 1);
+    pub fn state_of(v: &Vehicle, e: &Evaluation, station: f64) -> DVector<f64> {
+        let mut x = DVector::zeros(Augmented::len(v));
+        let spins = spin_slots(v);
         for (b, m) in e.motions.iter().enumerate() {
             let o = PER_BODY * b;
-            let p = UnitQuaternion::from_matrix(&m.rotation);
+            // A wheelset's axle frame is its orientation less the spin (the pitch).
+            let rotation = match spins[b] {
+                Some(k) => {
+                    x[k] = e.q[b][PITCH];
+                    m.rotation * spin_rotation(e.q[b][PITCH]).transpose()
+                }
+                None => m.rotation,
+            };
+            let p = UnitQuaternion::from_matrix(&rotation);
             x.fixed_rows_mut::<3>(o).copy_from(&m.position);
             // The state holds (w, i, j, k).
             let c = p.as_ref();
@@ -122,6 +186,7 @@ impl Augmented {
         let mut offsets = vec![(0.0, 0.0); nb];
         let mut cursor = crate::track::TrackCursor::default();
         let free = v.free_longitudinal();
+        let spins = spin_slots(v);
         for (b, body) in v.bodies.iter().enumerate() {
             let (r, p, vel, w, _) = body_state(x, b);
             let mut s = station + body.x;
@@ -140,12 +205,19 @@ impl Augmented {
                 }
             }
             let at = frame.rotation.transpose();
-            let rot = p.to_rotation_matrix().into_inner();
+            let mut rot = p.to_rotation_matrix().into_inner();
+            if let Some(k) = spins[b] {
+                rot *= spin_rotation(x[k]);
+            }
             let u = at * (r - frame.origin);
             let rel = at * rot;
             let roll = rel[(2, 1)].clamp(-1.0, 1.0).asin();
             let yaw = (-rel[(0, 1)]).atan2(rel[(1, 1)]);
-            let pitch = (-rel[(2, 0)]).atan2(rel[(2, 2)]);
+            let mut pitch = (-rel[(2, 0)]).atan2(rel[(2, 2)]);
+            if let Some(k) = spins[b] {
+                // Unwrapped about the spin angle, as the embedding's coordinate.
+                pitch = x[k] + (pitch - x[k] + std::f64::consts::PI).rem_euclid(2.0 * std::f64::consts::PI) - std::f64::consts::PI;
+            }
             let dw = frame.darboux;
             // ṡ from the x row of Aᵀṙ = (x̂ + w × u) ṡ + u̇ (u̇_x = 0 when s is the foot).
             let sd = if free { (at * vel).x / (1.0 + dw.cross(&u).x) } else { speed };
@@ -317,10 +389,19 @@ impl Augmented {
         let mut qdd = vec![Coords::zeros(); nb];
         for b in 0..nb {
             let o = PER_BODY * b;
-            let (_, _, vel, w, raw) = body_state(x, b);
+            let (_, p, vel, w, raw) = body_state(x, b);
             let acc = Vector3::new(sol[6 * b], sol[6 * b + 1], sol[6 * b + 2]);
             let alpha_b = Vector3::new(sol[6 * b + 3], sol[6 * b + 4], sol[6 * b + 5]);
-            let pd = Quaternion::from_imag(w) * raw * 0.5 + raw * (NORMALISATION * (1.0 - raw.norm_squared()));
+            // The axle frame turns with ω less its spin.
+            let frame_w = match spins[b] {
+                Some(k) => {
+                    let axle = p * Vector3::y();
+                    dx[k] = w.dot(&axle);
+                    w - axle * dx[k]
+                }
+                None => w,
+            };
+            let pd = Quaternion::from_imag(frame_w) * raw * 0.5 + raw * (NORMALISATION * (1.0 - raw.norm_squared()));
             dx.fixed_rows_mut::<3>(o).copy_from(&vel);
             (dx[o + 3], dx[o + 4], dx[o + 5], dx[o + 6]) = (pd.w, pd.i, pd.j, pd.k);
             dx.fixed_rows_mut::<3>(o + 7).copy_from(&acc);
@@ -394,7 +475,7 @@ mod tests {
             v.track = Track::Layout(Arc::new(Preprocessor::new(Layout::new(rows).unwrap(), 1.5, 3000.0, 0.5).unwrap()));
             v.joints.clear();
             let e = v.evaluate(&v.nominal_state(50.0, speed), &inputs).unwrap();
-            let xa = Augmented::state_of(&e, 50.0);
+            let xa = Augmented::state_of(&v, &e, 50.0);
             let plain = Augmented::default().evaluate(&v, &xa, &inputs).unwrap();
             v.joints = vec![joint.clone()];
             let held = Augmented::default().evaluate(&v, &xa, &inputs).unwrap();
@@ -447,7 +528,7 @@ mod tests {
         }
         let inputs = Inputs::rolling(speed, v.wheelsets.len());
         let e = v.evaluate(&x, &inputs).unwrap();
-        let xa = Augmented::state_of(&e, x[2 * n]);
+        let xa = Augmented::state_of(&v, &e, x[2 * n]);
         let aug = Augmented::default();
         let ea = aug.evaluate(&v, &xa, &inputs).unwrap();
         // The Hertz springs (8e8 N/m) turn the rounding of the coordinates' round trip
