@@ -27,8 +27,8 @@
 //!
 //! The constraints enter at the acceleration level with Baumgarte's stabilisation,
 //! C̈ + 2α Ċ + α² C = 0 (index reduction), and the saddle-point system of all bodies'
-//! accelerations and the multipliers is solved with faer's sparse LU (its symbolic
-//! analysis reused while the pattern stays); the normal forces and the creep law are
+//! accelerations and the multipliers is solved by its Schur complement on the
+//! multipliers ([`super::saddle`]); the normal forces and the creep law are
 //! iterated to their fixed point per wheelset, as the creep forces load only their
 //! own wheelset. The trajectory coordinates computed from the absolute ones give the
 //! outputs and the contact geometry, so both formulations report the same
@@ -36,10 +36,9 @@
 
 use super::body::{Coords, Motion, Role, Wrench, PITCH, ROLL, S, Y, YAW, Z};
 use super::element::ContactOutputs;
+use super::saddle::Saddle;
 use super::vehicle::{Evaluation, Inputs, Vehicle};
-use crate::catenary::sparse::{Assembly, LuPattern};
 use nalgebra::{DVector, Matrix3, Quaternion, UnitQuaternion, Vector3};
-use std::cell::RefCell;
 
 /// State entries per body: R, p, Ṙ, ω (then each wheelset's spin angle, then the
 /// reference station).
@@ -51,25 +50,9 @@ const BAUMGARTE: f64 = 200.0;
 /// Rate of the Euler-parameter normalisation [1/s].
 const NORMALISATION: f64 = 10.0;
 
-/// The augmented equations of a vehicle; holds the symbolic LU analysis of its
-/// saddle-point matrix.
-#[derive(Default)]
-pub struct Augmented {
-    pattern: RefCell<LuPattern>,
-}
-
-impl Clone for Augmented {
-    /// A fresh analysis (it is derived data).
-    fn clone(&self) -> Self {
-        Augmented::default()
-    }
-}
-
-impl std::fmt::Debug for Augmented {
-    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
-        f.write_str("Augmented")
-    }
-}
+/// The augmented equations of a vehicle.
+#[derive(Clone, Debug, Default)]
+pub struct Augmented;
 
 /// A body's absolute position, orientation, velocity, angular velocity
 /// and the rate of its Euler parameters.
@@ -250,7 +233,7 @@ impl Augmented {
         // Unknowns: R̈, ω̇ of every body (6 each), the multiplier of each body's
         // prescribed station, the two normal forces of each wheelset.
         let n = 7 * nb + 2 * nw;
-        let mut k = Assembly::new(n);
+        let mut k = Saddle::new(nb, nb + 2 * nw);
         let mut rhs = vec![0.0; n];
         let mut constraints = Vec::with_capacity(nw);
         let mut patches = Vec::with_capacity(nw);
@@ -348,12 +331,8 @@ impl Augmented {
             constraints.push(Some(c));
             patches.push(Some(p));
         }
-        let lu = k.build().lu_reusing(&mut self.pattern.borrow_mut())?;
-        let solve = |r: &[f64]| {
-            let mut s = r.to_vec();
-            lu.solve_in_place(&mut s);
-            s
-        };
+        let lu = k.factor()?;
+        let solve = |r: &[f64]| lu.solve(r);
         let base = solve(&rhs);
         // Each wheelset's normal forces and creep law to their fixed point; the creep
         // forces load only their own wheelset's equations.

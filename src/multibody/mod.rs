@@ -11,6 +11,7 @@ pub mod file;
 pub mod joint;
 pub mod modes;
 pub mod report;
+pub mod saddle;
 pub mod setup;
 pub mod single_wheelset;
 pub mod statics;
