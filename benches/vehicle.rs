@@ -150,6 +150,7 @@ fn main() {
     );
     run("  ECF, init.y = 3 mm", &[("init.y", Value::Real(0.003)), ("contact.formulation", s("ECF"))], seconds, 1e-3);
     run("  ECF-online, init.y = 3 mm", &[("init.y", Value::Real(0.003)), ("contact.formulation", s("ECF-online"))], seconds, 1e-3);
+    run("  augmented, undisturbed", &[("formulation", s("augmented"))], seconds, 1e-3);
     run("  augmented, init.y = 3 mm", &[("init.y", Value::Real(0.003)), ("formulation", s("augmented"))], seconds, 1e-3);
     run("  ERRI-low irregularities", &[("track.irregularities", s("ERRI-low:seed=5"))], seconds, 1e-3);
     run("  FRA4 irregularities", &[("track.irregularities", s("FRA4:seed=1"))], seconds, 1e-3);

@@ -703,7 +703,7 @@ impl RailVehicle {
                 ))
             }
             "embedding" => None,
-            "augmented" => Some(Augmented::default()),
+            "augmented" => Some(Augmented),
             other => return Err(format!("formulation: '{other}' is neither 'embedding' nor 'augmented'")),
         };
         Ok(Derived {

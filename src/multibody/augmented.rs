@@ -455,9 +455,9 @@ mod tests {
             v.joints.clear();
             let e = v.evaluate(&v.nominal_state(50.0, speed), &inputs).unwrap();
             let xa = Augmented::state_of(&v, &e, 50.0);
-            let plain = Augmented::default().evaluate(&v, &xa, &inputs).unwrap();
+            let plain = Augmented.evaluate(&v, &xa, &inputs).unwrap();
             v.joints = vec![joint.clone()];
-            let held = Augmented::default().evaluate(&v, &xa, &inputs).unwrap();
+            let held = Augmented.evaluate(&v, &xa, &inputs).unwrap();
             let expected = v.bodies[bogie].mass * v.gravity * grade.atan().sin();
             assert!((held.joints[0] - expected).abs() < 5e-3 * expected.max(1.0), "grade {grade}: rod force {} N vs {expected} N", held.joints[0]);
             if grade == 0.0 {
@@ -508,7 +508,7 @@ mod tests {
         let inputs = Inputs::rolling(speed, v.wheelsets.len());
         let e = v.evaluate(&x, &inputs).unwrap();
         let xa = Augmented::state_of(&v, &e, x[2 * n]);
-        let aug = Augmented::default();
+        let aug = Augmented;
         let ea = aug.evaluate(&v, &xa, &inputs).unwrap();
         // The Hertz springs (8e8 N/m) turn the rounding of the coordinates' round trip
         // through the absolute ones into 1e-6 of the accelerations.
