@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="RailVehicle" guid="{79c162da-f45f-e171-839e-1e8e0111b818}" description="Full railway vehicle (carbody, bogies, wheelsets, suspensions from a vehicle file; Manchester benchmark vehicle 1 by default) on real wheel/rail profiles, in trajectory coordinates by the embedding technique (Shabana)" author="railfmu" version="0.1.0" generationTool="railfmu 0.1.0" generationDateAndTime="2026-12-22T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="RailVehicle" guid="{971e71e0-c456-c59d-83d2-b0a5cb7e7307}" description="Full railway vehicle (carbody, bogies, wheelsets, suspensions from a vehicle file; Manchester benchmark vehicle 1 by default) on real wheel/rail profiles, in trajectory coordinates by the embedding technique (Shabana)" author="railfmu" version="0.1.0" generationTool="railfmu 0.1.0" generationDateAndTime="2026-12-22T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="RailVehicle" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -213,7 +213,7 @@
       <String start="prescribed"/>
     </ScalarVariable>
     <!-- index 29 -->
-    <ScalarVariable name="formulation" valueReference="28" description="Equations of motion: embedding (trajectory coordinates less those the contact constraints fix, Shabana 6.4) or augmented (absolute coordinates with Euler parameters, the prescribed motion and the contact as constraints with Lagrange multipliers and Baumgarte stabilisation, a sparse saddle-point system; with longitudinal = free each body&apos;s station is the foot of its centre of gravity on the track)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="formulation" valueReference="28" description="Equations of motion: embedding (trajectory coordinates less those the contact constraints fix, Shabana 6.4) or augmented (absolute coordinates with Euler parameters, the prescribed motion and the contact as constraints with Lagrange multipliers and Baumgarte stabilisation, the saddle-point system solved by its Schur complement on the multipliers; with longitudinal = free each body&apos;s station is the foot of its centre of gravity on the track)" causality="parameter" variability="fixed" initial="exact">
       <String start="embedding"/>
     </ScalarVariable>
     <!-- index 30 -->
