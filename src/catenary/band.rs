@@ -1,20 +1,32 @@
-//! Band Cholesky (`LDLᵀ`) factorisation: the time integrator's effective matrix, factorised
-//! once and solved every step.
+//! Block `LDLᵀ` factorisation of a band matrix: the time integrator's effective
+//! matrix, factorised once and solved every step.
 //!
-//! The mesh numbers its unknowns along the line, station by station, contact wire
-//! and messenger interleaved (`mesh::Mesh::from_design`), so every element and
-//! dropper couples unknowns a few indices apart: the matrix is banded, and its
-//! Cholesky factor has no fill outside the band (Golub & Van Loan, *Matrix
-//! Computations*, 4th ed., §4.3.5, band Cholesky). The factor is stored as dense
-//! rows of the band, padded to a fixed width so that the per-row loops of the
-//! triangular solves have a length known at compile time: they then run over
-//! contiguous memory without bounds checks, unrolled, with independent partial
-//! sums, where a general sparse solve (faer's simplicial one on the same factor,
-//! about twice slower on the EN 50318 mesh, half-bandwidth 11) addresses every
-//! entry indirectly. Assembly, the products and the static solve's LU stay sparse
-//! (`sparse`).
+//! The mesh numbers its unknowns along the line, station by station (contact wire and
+//! messenger node of a station next to each other, `mesh::Mesh::from_design`), and
+//! every element and dropper couples a station only with itself and its neighbours:
+//! cut into blocks of one station's unknowns (8), the matrix is block tridiagonal
+//! (half-bandwidth 11, but no entry two blocks from the diagonal). Its block `LDLᵀ`
+//! (Golub & Van Loan, *Matrix Computations*, 4th ed., §4.5.2 and §4.3 for the
+//! symmetric positive definite case: the block tridiagonal factorisation),
+//! `L` block unit lower bidiagonal with blocks `L_S = A_{S,S−1} D_{S−1}⁻¹`,
+//! `D` block diagonal with the Schur complements `D_S = A_SS − L_S A_{S,S−1}ᵀ`,
+//! turns each substitution into one dense `B×B` product per block:
+//!
+//! * `L z = b`: `z_S = b_S − L_S z_{S−1}`, then `y_S = D_S⁻¹ z_S` (`D_S⁻¹` is kept);
+//! * `Lᵀ x = y`: `x_S = y_S − L_{S+1}ᵀ x_{S+1}`.
+//!
+//! A product is `B` broadcasts and `B/4` four-lane multiplications and additions per
+//! column, with no reductions across lanes, and the chain from block to block, which
+//! sets the time of a substitution, is one product (two partial sums) and one
+//! subtraction per `B` unknowns, where a scalar band substitution chains one
+//! multiplication and one subtraction per unknown. On the EN 50318 mesh a solve takes
+//! a quarter of the instructions of the scalar band `LDLᵀ` with rows padded to 12
+//! that it replaced (and faer's simplicial sparse solve was twice slower than that).
+//! The flops are the same: the fill of a band factor fills the band anyway.
+//! Assembly, the products and the static solve's LU stay sparse (`sparse`).
 
 use super::sparse::Matrix;
+use crate::math::simd::with_avx2;
 
 /// Largest `|i − j|` over the stored entries of a square sparse matrix.
 pub fn half_bandwidth(a: &Matrix) -> usize {
@@ -71,102 +83,115 @@ impl Local {
     }
 }
 
-/// `A = L D Lᵀ` (square-root-free Cholesky) of a symmetric positive definite band
-/// matrix, `L` unit lower triangular, kept twice: by rows for the forward sweep and
-/// by columns for the backward one, so that both sweeps are dot products over
-/// contiguous windows of the right-hand side.
+/// `A = L D Lᵀ` of a symmetric positive definite band matrix in blocks of `B`
+/// unknowns, `B` the least multiple of four for which the matrix is block
+/// tridiagonal (see the module).
 ///
-/// Layout: `P` = the half-bandwidth + 1 rounded up to a multiple of four. Row `i` of
-/// `lower` holds `L_{i, i−P+1 ..= i}`, row `i` of `upper` holds `L_{i ..= i+P−1, i}`;
-/// entries outside the band or the matrix are zero, and so is the (unit) diagonal's
-/// place.
-///
-/// Why this shape: a substitution is a chain, each unknown waiting for the one
-/// before. With a unit diagonal the link between neighbours is one multiplication
-/// and one subtraction (`D⁻¹` is applied to all unknowns at once between the
-/// sweeps), and the three newest unknowns are carried in registers: reading them
-/// back from memory right after they were written would stall the chain on the
-/// store (a wide load over a fresh narrow store cannot be forwarded).
+/// Layout: block `S` of `below` is `L_S` (`L_{S,S−1}`, zero for `S = 0`) by columns,
+/// of `below_t` the same by rows, for the forward and the backward product, each a
+/// sum of columns; block `S` of `inv_d` is `D_S⁻¹`. A size that is not a multiple of
+/// `B` is padded with identity rows.
 #[derive(Clone, Debug)]
 pub struct BandCholesky {
     n: usize,
-    /// Stored width `P` of a row.
-    p: usize,
-    lower: Vec<f64>,
-    upper: Vec<f64>,
+    /// Block size `B`.
+    b: usize,
+    below: Vec<f64>,
+    below_t: Vec<f64>,
     inv_d: Vec<f64>,
 }
 
-/// `Σ aₖ bₖ` over `k ∈ [lo, hi)` of `P` entries with four independent partial sums
-/// (one running sum is a chain of dependent additions, which the compiler may not
-/// reorder). `lo`, `hi` are constants where it is inlined.
+/// The widest block: beyond it a matrix is refused (the catenary's have 8; a block
+/// costs `B²` per block of storage and work).
+const MAX_BLOCK: usize = 16;
+
+/// `M v` for the `B×B` block `m` stored by columns, in two partial sums (even and odd
+/// columns) to halve the chain of additions. `B` is a constant where inlined.
 #[inline(always)]
-fn dot<const P: usize>(a: &[f64; P], b: &[f64; P], lo: usize, hi: usize) -> f64 {
-    let mut acc = [0.0; 4];
-    for k in (0..P).step_by(4) {
-        for j in 0..4 {
-            if k + j >= lo && k + j < hi {
-                acc[j] += a[k + j] * b[k + j];
-            }
+fn product<const B: usize>(m: &[f64], v: &[f64; B]) -> [f64; B] {
+    let (columns, _) = m[..B * B].as_chunks::<B>();
+    let mut acc = [[0.0; B]; 2];
+    for (j, c) in columns.iter().enumerate() {
+        for i in 0..B {
+            acc[j % 2][i] += c[i] * v[j];
         }
     }
-    (acc[0] + acc[2]) + (acc[1] + acc[3])
+    std::array::from_fn(|i| acc[0][i] + acc[1][i])
+}
+
+/// Block `s` of blocks of `B×B` stored one after the other.
+#[inline(always)]
+fn block<const B: usize>(m: &[f64], s: usize) -> &[f64] {
+    &m[s * B * B..(s + 1) * B * B]
+}
+
+/// Whether every stored entry of `a` lies in a diagonal block of size `b` or next to one.
+fn block_tridiagonal(a: &Matrix, b: usize) -> bool {
+    let sym = a.0.symbolic();
+    (0..a.n()).all(|j| sym.row_idx()[sym.col_ptr()[j]..sym.col_ptr()[j + 1]].iter().all(|&i| (i / b).abs_diff(j / b) <= 1))
 }
 
 impl BandCholesky {
     /// Factorises the symmetric positive definite `a` (both triangles stored, as the
     /// assembly gives them; the lower one is read).
     pub fn new(a: &Matrix) -> Result<BandCholesky, String> {
+        use nalgebra::DMatrix;
         let n = a.n();
+        // A half-bandwidth w < B always gives a block tridiagonal matrix; the wires'
+        // pattern allows less.
         let w = half_bandwidth(a);
-        let p = (w + 1).div_ceil(4) * 4;
-        // The lower band of A in the row layout: entry (i, j) at i·P + P−1 − (i−j).
-        let at = |i: usize, j: usize| i * p + p - 1 - (i - j);
-        let mut l = vec![0.0; n * p];
+        let b = (4..=(w + 1).div_ceil(4) * 4).step_by(4).find(|&b| block_tridiagonal(a, b)).unwrap_or(4);
+        if b > MAX_BLOCK {
+            return Err(format!("band Cholesky: half-bandwidth {w} needs blocks of {b} unknowns, more than {MAX_BLOCK}"));
+        }
+        let nb = n.div_ceil(b).max(1);
+        // The lower triangle of A in blocks: diagonal ones (lower part) and those below.
+        let mut diag = vec![DMatrix::<f64>::zeros(b, b); nb];
+        let mut sub = vec![DMatrix::<f64>::zeros(b, b); nb];
+        for i in n..nb * b {
+            diag[i / b][(i % b, i % b)] = 1.0;
+        }
         let sym = a.0.symbolic();
         for j in 0..n {
             for k in sym.col_ptr()[j]..sym.col_ptr()[j + 1] {
                 let i = sym.row_idx()[k];
                 if i >= j {
-                    l[at(i, j)] += a.0.val()[k];
+                    let block = if i / b == j / b { &mut diag[i / b] } else { &mut sub[i / b] };
+                    block[(i % b, j % b)] += a.0.val()[k];
                 }
             }
         }
-        // Row by row (Golub & Van Loan Alg. 4.1.2 restricted to the band), with
-        // u_ik = L_ik d_k: u_ij = A_ij − Σ_{k<j} u_ik L_jk, L_ij = u_ij / d_j,
-        // d_i = A_ii − Σ_{k<i} u_ik L_ik.
-        let mut d = vec![0.0; n];
-        let mut u = vec![0.0; p];
-        for i in 0..n {
-            let lo = i.saturating_sub(w);
-            for j in lo..i {
-                let mut s = l[at(i, j)];
-                for k in lo.max(j.saturating_sub(w))..j {
-                    s -= u[k + p - 1 - i] * l[at(j, k)];
-                }
-                u[j + p - 1 - i] = s;
-                l[at(i, j)] = s / d[j];
+        let (mut below, mut below_t, mut inv_d) = (vec![0.0; nb * b * b], vec![0.0; nb * b * b], vec![0.0; nb * b * b]);
+        let mut previous_inv = DMatrix::<f64>::zeros(b, b);
+        for s in 0..nb {
+            // D_S = A_SS − L_S A_{S,S−1}ᵀ with L_S = A_{S,S−1} D_{S−1}⁻¹ (the upper
+            // triangle of A_SS from its lower one).
+            let mut d = diag[s].clone();
+            d.fill_upper_triangle_with_lower_triangle();
+            if s > 0 {
+                let l = &sub[s] * &previous_inv;
+                d -= &l * sub[s].transpose();
+                below[s * b * b..(s + 1) * b * b].copy_from_slice(l.as_slice());
+                below_t[s * b * b..(s + 1) * b * b].copy_from_slice(l.transpose().as_slice());
             }
-            let s = l[at(i, i)] - (lo..i).map(|k| u[k + p - 1 - i] * l[at(i, k)]).sum::<f64>();
-            if !(s > 0.0 && s.is_finite()) {
-                return Err(format!("band Cholesky: matrix not positive definite (pivot {s:e} at row {i})"));
-            }
-            d[i] = s;
-            l[at(i, i)] = 0.0;
+            let Some(cholesky) = d.cholesky() else {
+                return Err(format!("band Cholesky: matrix not positive definite (block of rows {} to {})", s * b, ((s + 1) * b).min(n) - 1));
+            };
+            previous_inv = cholesky.inverse();
+            inv_d[s * b * b..(s + 1) * b * b].copy_from_slice(previous_inv.as_slice());
         }
-        let mut upper = vec![0.0; n * p];
-        for i in 0..n {
-            for j in (i + 1).saturating_sub(p)..i {
-                upper[j * p + i - j] = l[at(i, j)];
-            }
-        }
-        Ok(BandCholesky { n, p, lower: l, upper, inv_d: d.iter().map(|v| 1.0 / v).collect() })
+        Ok(BandCholesky { n, b, below, below_t, inv_d })
     }
 
     /// The factor of the `n × n` identity (a placeholder before the first
     /// factorisation).
     pub fn identity(n: usize) -> BandCholesky {
-        BandCholesky { n, p: 4, lower: vec![0.0; 4 * n], upper: vec![0.0; 4 * n], inv_d: vec![1.0; n] }
+        let (b, nb) = (4, n.div_ceil(4).max(1));
+        let mut inv_d = vec![0.0; nb * 16];
+        for i in 0..nb * 4 {
+            inv_d[(i / 4) * 16 + (i % 4) * 5] = 1.0;
+        }
+        BandCholesky { n, b, below: vec![0.0; nb * 16], below_t: vec![0.0; nb * 16], inv_d }
     }
 
     pub fn n(&self) -> usize {
@@ -184,101 +209,59 @@ impl BandCholesky {
     }
 
     /// Solves `A x = b` in place.
-    pub fn solve_in_place(&self, b: &mut [f64]) {
-        assert_eq!(b.len(), self.n);
-        #[cfg(target_arch = "x86_64")]
-        if std::is_x86_feature_detected!("avx2") {
-            // SAFETY: the CPU has AVX2.
-            return unsafe { self.solve_avx2(b) };
+    pub fn solve_in_place(&self, x: &mut [f64]) {
+        assert_eq!(x.len(), self.n);
+        if !self.n.is_multiple_of(self.b) || self.n == 0 {
+            let mut padded = x.to_vec();
+            padded.resize(self.inv_d.len() / self.b, 0.0);
+            self.solve_padded(&mut padded, true);
+            x.copy_from_slice(&padded[..self.n]);
+        } else {
+            self.solve_padded(x, true);
         }
-        self.solve_any(b);
     }
 
-    /// [`Self::solve_any`] compiled for AVX2 (four lanes where the baseline x86-64
-    /// has two; no FMA, so that the result is bit for bit the baseline's, the same
-    /// operations in the same order): −15 % instructions per solve on the EN 50318
-    /// mesh (the substitution chain stays scalar).
-    #[cfg(target_arch = "x86_64")]
-    #[target_feature(enable = "avx2")]
-    unsafe fn solve_avx2(&self, b: &mut [f64]) {
-        self.solve_any(b);
+    /// The solve on a whole number of blocks, compiled for AVX2 where the CPU has it
+    /// if `dispatch` (else as built: the tests' baseline).
+    fn solve_padded(&self, x: &mut [f64], dispatch: bool) {
+        match self.b {
+            4 => self.solve_blocks::<4>(x, dispatch),
+            8 => self.solve_blocks::<8>(x, dispatch),
+            12 => self.solve_blocks::<12>(x, dispatch),
+            16 => self.solve_blocks::<16>(x, dispatch),
+            b => unreachable!("block size {b}"),
+        }
     }
 
+    fn solve_blocks<const B: usize>(&self, x: &mut [f64], dispatch: bool) {
+        if dispatch {
+            with_avx2!({ self.substitute::<B>(x) })
+        } else {
+            self.substitute::<B>(x)
+        }
+    }
+
+    /// Both substitutions for blocks of `B` known at compile time (`x` a whole
+    /// number of blocks).
     #[inline(always)]
-    fn solve_any(&self, b: &mut [f64]) {
-        match self.p {
-            8 => self.solve_fixed::<8>(b),
-            12 => self.solve_fixed::<12>(b),
-            16 => self.solve_fixed::<16>(b),
-            20 => self.solve_fixed::<20>(b),
-            24 => self.solve_fixed::<24>(b),
-            _ => {
-                self.forward_general(b, 0..self.n);
-                self.scale(b);
-                self.backward_general(b, 0..self.n);
+    fn substitute<const B: usize>(&self, x: &mut [f64]) {
+        let (blocks, _) = x.as_chunks_mut::<B>();
+        // L z = b, then y = D⁻¹ z, kept in x; z_{S−1} carried along.
+        let mut z = [0.0; B];
+        for (s, xs) in blocks.iter_mut().enumerate() {
+            if s > 0 {
+                let lz = product(block::<B>(&self.below, s), &z);
+                z = std::array::from_fn(|i| xs[i] - lz[i]);
+            } else {
+                z = *xs;
             }
+            *xs = product(block::<B>(&self.inv_d, s), &z);
         }
-    }
-
-    #[inline(always)]
-    fn scale(&self, b: &mut [f64]) {
-        for (v, s) in b.iter_mut().zip(&self.inv_d) {
-            *v *= s;
-        }
-    }
-
-    /// The solve for a row width `P ≥ 8` known at compile time. The interior rows
-    /// take whole windows of `P` entries of `b`; the `P−1` rows at the start
-    /// (forward) and at the end (backward) take the general path.
-    #[inline(always)]
-    fn solve_fixed<const P: usize>(&self, b: &mut [f64]) {
-        let n = self.n;
-        let edge = (P - 1).min(n);
-        // L z = b: z_i = b_i − Σ_{k<i} L_ik z_k, the three newest z in registers.
-        self.forward_general(b, 0..edge);
-        let (mut z1, mut z2, mut z3) = if edge == P - 1 { (b[edge - 1], b[edge - 2], b[edge - 3]) } else { (0.0, 0.0, 0.0) };
-        for i in edge..n {
-            let row: &[f64; P] = self.lower[i * P..(i + 1) * P].try_into().unwrap();
-            let win: &[f64; P] = b[i + 1 - P..=i].try_into().unwrap();
-            let older = dot(row, win, 0, P - 4);
-            let z = ((b[i] - older) - row[P - 4] * z3 - row[P - 3] * z2) - row[P - 2] * z1;
-            b[i] = z;
-            (z3, z2, z1) = (z2, z1, z);
-        }
-        self.scale(b);
-        // Lᵀ x = y: x_i = y_i − Σ_{k>i} L_ki x_k, the three newest x in registers.
-        let tail = n - edge;
-        self.backward_general(b, tail..n);
-        let (mut x1, mut x2, mut x3) = if edge == P - 1 { (b[tail], b[tail + 1], b[tail + 2]) } else { (0.0, 0.0, 0.0) };
-        for i in (0..tail).rev() {
-            let col: &[f64; P] = self.upper[i * P..(i + 1) * P].try_into().unwrap();
-            let win: &[f64; P] = b[i..i + P].try_into().unwrap();
-            let older = dot(col, win, 4, P);
-            let x = ((b[i] - older) - col[3] * x3 - col[2] * x2) - col[1] * x1;
-            b[i] = x;
-            (x3, x2, x1) = (x2, x1, x);
-        }
-    }
-
-    /// Forward substitution (unit `L`) over `rows`, any width.
-    fn forward_general(&self, b: &mut [f64], rows: std::ops::Range<usize>) {
-        let p = self.p;
-        for i in rows {
-            let lo = (i + 1).saturating_sub(p);
-            let row = &self.lower[i * p + p - 1 - (i - lo)..i * p + p - 1];
-            let s: f64 = row.iter().zip(&b[lo..i]).map(|(l, y)| l * y).sum();
-            b[i] -= s;
-        }
-    }
-
-    /// Backward substitution (unit `Lᵀ`) over `rows`, taken in reverse, any width.
-    fn backward_general(&self, b: &mut [f64], rows: std::ops::Range<usize>) {
-        let (p, n) = (self.p, self.n);
-        for i in rows.rev() {
-            let hi = (i + p).min(n);
-            let col = &self.upper[i * p + 1..i * p + hi - i];
-            let s: f64 = col.iter().zip(&b[i + 1..hi]).map(|(l, x)| l * x).sum();
-            b[i] -= s;
+        // Lᵀ x = y.
+        for s in (0..blocks.len().saturating_sub(1)).rev() {
+            let ltx = product(block::<B>(&self.below_t, s + 1), &blocks[s + 1]);
+            let xs = &mut blocks[s];
+            *xs = std::array::from_fn(|i| xs[i] - ltx[i]);
         }
     }
 }
@@ -307,9 +290,9 @@ mod tests {
 
     #[test]
     fn band_cholesky_solves_like_the_sparse_lu_for_every_width() {
-        // Widths on every fixed path (P = 8 … 24), the general one (P = 4 and beyond
-        // 24), and matrices shorter than a row.
-        for (n, w) in [(37, 3), (40, 7), (61, 11), (50, 13), (50, 17), (45, 23), (30, 26), (5, 11), (11, 11), (1, 0)] {
+        // Blocks of every size (4 … 16), sizes that are not a multiple of the block,
+        // and matrices shorter than a block.
+        for (n, w) in [(37, 3), (40, 7), (61, 11), (50, 13), (50, 15), (30, 14), (5, 11), (11, 11), (1, 0)] {
             let m = sample(n, w);
             assert_eq!(half_bandwidth(&m), w.min(n - 1));
             let x: Vec<f64> = (0..n).map(|i| (i as f64 * 0.37).sin() + 0.1 * i as f64).collect();
@@ -320,7 +303,8 @@ mod tests {
             factor.solve_in_place(&mut sol);
             // The AVX2 build of the solve (where the CPU has it) gives the baseline's bits.
             let mut baseline = rhs.clone();
-            factor.solve_any(&mut baseline);
+            baseline.resize(n.div_ceil(factor.b) * factor.b, 0.0);
+            factor.solve_padded(&mut baseline, false);
             assert!(sol.iter().zip(&baseline).all(|(a, b)| a.to_bits() == b.to_bits()), "n {n}, w {w}: AVX2 and baseline solves differ");
             let mut lu = rhs.clone();
             m.lu().unwrap().solve_in_place(&mut lu);
@@ -328,6 +312,55 @@ mod tests {
                 assert!((sol[i] - x[i]).abs() < 1e-11 && (lu[i] - x[i]).abs() < 1e-11, "n {n}, w {w}, row {i}");
             }
         }
+    }
+
+    /// The catenary's pattern: two wires of four-unknown nodes numbered station by
+    /// station, each node coupled with its wire's neighbours and, at some stations,
+    /// with the other wire's node (a dropper): half-bandwidth 11, block tridiagonal in
+    /// blocks of 8, which the factor takes.
+    #[test]
+    fn the_two_wires_pattern_takes_blocks_of_one_station() {
+        let stations = 40;
+        let n = 8 * stations;
+        let mut a = Assembly::new(n);
+        let couple = |a: &mut Assembly, p: usize, q: usize, v: f64| {
+            for i in 0..4 {
+                for j in 0..4 {
+                    let w = v / (1.0 + (i + 2 * j) as f64);
+                    a.add(4 * p + i, 4 * q + j, w);
+                    a.add(4 * q + j, 4 * p + i, w);
+                }
+            }
+        };
+        for s in 0..stations {
+            for wire in 0..2 {
+                let node = 2 * s + wire;
+                for i in 0..4 {
+                    a.add(4 * node + i, 4 * node + i, 20.0 + (s % 3) as f64);
+                }
+                if s + 1 < stations {
+                    couple(&mut a, node, node + 2, -1.0);
+                }
+            }
+            if s % 4 == 1 {
+                couple(&mut a, 2 * s, 2 * s + 1, -0.5);
+            }
+        }
+        let m = a.build();
+        assert_eq!(half_bandwidth(&m), 11);
+        let factor = BandCholesky::new(&m).unwrap();
+        assert_eq!(factor.b, 8);
+        let x: Vec<f64> = (0..n).map(|i| (i as f64 * 0.21).cos()).collect();
+        let mut sol = vec![0.0; n];
+        m.mul_add(&x, 1.0, &mut sol);
+        factor.solve_in_place(&mut sol);
+        assert!(sol.iter().zip(&x).all(|(a, b)| (a - b).abs() < 1e-12));
+    }
+
+    #[test]
+    fn too_wide_a_band_is_refused() {
+        let Err(e) = BandCholesky::new(&sample(200, 17)) else { panic!("a half-bandwidth of 17 was accepted") };
+        assert!(e.contains("more than 16"), "{e}");
     }
 
     #[test]

@@ -5,6 +5,7 @@
 //! matrix of the static form finding. The time integrator's symmetric positive
 //! definite matrix is banded in the mesh's order and factorised by `band`.
 
+use crate::math::simd::with_avx2;
 use faer::linalg::solvers::Solve;
 use faer::sparse::linalg::solvers::{Lu, SymbolicLu};
 use faer::sparse::{SparseColMat, Triplet};
@@ -175,23 +176,11 @@ impl Pair {
         Pair { row_ptr, col, blocks }
     }
 
-    /// `y += s₁ A x₁ + s₂ B x₂`.
+    /// `y += s₁ A x₁ + s₂ B x₂`, compiled for AVX2 where the CPU has it (a block
+    /// column in one register where the baseline x86-64 takes two): −46 %
+    /// instructions per product on the EN 50318 mesh, the same bits (tested).
     pub fn mul_add(&self, x1: &[f64], s1: f64, x2: &[f64], s2: f64, y: &mut [f64]) {
-        #[cfg(target_arch = "x86_64")]
-        if std::is_x86_feature_detected!("avx2") {
-            // SAFETY: the CPU has AVX2.
-            return unsafe { self.mul_add_avx2(x1, s1, x2, s2, y) };
-        }
-        self.mul_add_any(x1, s1, x2, s2, y);
-    }
-
-    /// [`Self::mul_add_any`] compiled for AVX2 (a block column in one register where
-    /// the baseline x86-64 takes two; no FMA: bit for bit the baseline's result):
-    /// −46 % instructions per product on the EN 50318 mesh.
-    #[cfg(target_arch = "x86_64")]
-    #[target_feature(enable = "avx2")]
-    unsafe fn mul_add_avx2(&self, x1: &[f64], s1: f64, x2: &[f64], s2: f64, y: &mut [f64]) {
-        self.mul_add_any(x1, s1, x2, s2, y);
+        with_avx2!({ self.mul_add_any(x1, s1, x2, s2, y) })
     }
 
     #[inline(always)]

@@ -2,3 +2,4 @@
 
 pub mod brent;
 pub mod elliptic;
+pub mod simd;

@@ -29,6 +29,7 @@
 //! ([`Motion::advance`]). The step size may change from one step to the next: the
 //! update holds for any `h`, its memory `(a, â)` is that of the end of the last step.
 
+use crate::math::simd::with_avx2;
 use railfmu_fmi::state::{StateReader, StateWriter};
 
 /// The coefficients of the method for one ρ∞.
@@ -210,11 +211,13 @@ impl Motion {
         let n = self.q.len();
         let (q0, v0, a0, ah0) = (&self.q[..n], &self.v[..n], &self.a[..n], &self.ah[..n]);
         let (q1, v1, a1) = (&mut q1[..n], &mut v1[..n], &mut a1[..n]);
-        for i in 0..n {
-            let q = u.predict(q0[i], v0[i], ah0[i]);
-            let (_, v, a) = u.end_of_step(q, q0[i], v0[i], a0[i], ah0[i]);
-            (q1[i], v1[i], a1[i]) = (q, v, a);
-        }
+        with_avx2!({
+            for i in 0..n {
+                let q = u.predict(q0[i], v0[i], ah0[i]);
+                let (_, v, a) = u.end_of_step(q, q0[i], v0[i], a0[i], ah0[i]);
+                (q1[i], v1[i], a1[i]) = (q, v, a);
+            }
+        });
     }
 
     /// The end-of-step velocities `v1` and accelerations `a1` of a step `h` that ends
@@ -224,21 +227,28 @@ impl Motion {
         let n = self.q.len();
         let (q1, q0, v0, a0, ah0) = (&q1[..n], &self.q[..n], &self.v[..n], &self.a[..n], &self.ah[..n]);
         let (v1, a1) = (&mut v1[..n], &mut a1[..n]);
-        for i in 0..n {
-            let (_, v, a) = u.end_of_step(q1[i], q0[i], v0[i], a0[i], ah0[i]);
-            v1[i] = v;
-            a1[i] = a;
-        }
+        with_avx2!({
+            for i in 0..n {
+                let (_, v, a) = u.end_of_step(q1[i], q0[i], v0[i], a0[i], ah0[i]);
+                v1[i] = v;
+                a1[i] = a;
+            }
+        });
     }
 
     /// Accepts the step `h` that ends at `q1`: the state moves to the end of the step,
     /// and `q1` receives the old coordinates (a scratch vector for the next step).
-    pub fn advance(&mut self, h: f64, q1: &mut Vec<f64>) {
+    pub fn advance(&mut self, h: f64, q1_vec: &mut Vec<f64>) {
         let u = self.method.with_step(h);
-        for ((((q1, q), v), a), ah) in q1.iter().zip(&self.q).zip(&mut self.v).zip(&mut self.a).zip(&mut self.ah) {
-            (*ah, *v, *a) = u.end_of_step(*q1, *q, *v, *a, *ah);
-        }
-        std::mem::swap(&mut self.q, q1);
+        let n = self.q.len();
+        let (q1, q0, v, a, ah) = (&q1_vec[..n], &self.q[..n], &mut self.v[..n], &mut self.a[..n], &mut self.ah[..n]);
+        // (Indexed slices of one length, so that the loop vectorises.)
+        with_avx2!({
+            for i in 0..n {
+                (ah[i], v[i], a[i]) = u.end_of_step(q1[i], q0[i], v[i], a[i], ah[i]);
+            }
+        });
+        std::mem::swap(&mut self.q, q1_vec);
     }
 
     /// Writes `q, v, a, â` (the coefficients follow from the parameters).
@@ -312,6 +322,35 @@ mod tests {
 
     /// A step taken through `Motion` equals the scalar update, the state round-trips
     /// through its serialisation, and a changed step size keeps the method's memory.
+    /// The loops over the coordinates, compiled for AVX2 where the CPU has it, give
+    /// the bits of the scalar update (a length that fills whole vectors and leaves
+    /// a remainder).
+    #[test]
+    fn vector_loops_give_the_scalar_bits() {
+        let g = GeneralizedAlpha::new(0.2);
+        let n = 37;
+        let f = |k: f64| (0..n).map(|i| (i as f64 * k).sin()).collect::<Vec<f64>>();
+        let mut m = Motion::at_rest(g, &f(0.3));
+        m.set_position(&f(0.3), &f(0.7));
+        m.set_acceleration(&f(1.1));
+        m.ah = f(1.9);
+        let h = 1.3e-3;
+        let u = g.with_step(h);
+        let (mut q1, mut v1, mut a1) = (vec![0.0; n], vec![0.0; n], vec![0.0; n]);
+        m.predict_with_rates(h, &mut q1, &mut v1, &mut a1);
+        for i in 0..n {
+            let q = u.predict(m.q[i], m.v[i], m.ah[i]);
+            let (_, v, a) = u.end_of_step(q, m.q[i], m.v[i], m.a[i], m.ah[i]);
+            assert_eq!((q1[i].to_bits(), v1[i].to_bits(), a1[i].to_bits()), (q.to_bits(), v.to_bits(), a.to_bits()), "entry {i}");
+        }
+        let mut q1 = f(0.31);
+        let expected: Vec<_> = (0..n).map(|i| u.end_of_step(q1[i], m.q[i], m.v[i], m.a[i], m.ah[i])).collect();
+        m.advance(h, &mut q1);
+        for (i, e) in expected.iter().enumerate() {
+            assert_eq!((m.ah[i].to_bits(), m.v[i].to_bits(), m.a[i].to_bits()), (e.0.to_bits(), e.1.to_bits(), e.2.to_bits()), "entry {i}");
+        }
+    }
+
     #[test]
     fn motion_steps_and_round_trips() {
         let g = GeneralizedAlpha::new(0.3);
