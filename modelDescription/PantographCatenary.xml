@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="PantographCatenary" guid="{66f80594-3511-bf88-b254-4767ed639900}" description="Pantograph running under an overhead contact line: ANCF contact and messenger wires with droppers, lumped-mass pantograph, penalty or constraint contact, EN 50318 contact-force statistics" author="railfmu" version="0.1.0" generationTool="railfmu 0.1.0" generationDateAndTime="2026-12-22T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="PantographCatenary" guid="{8cf9db73-cc7c-e6fc-f219-7742ca807005}" description="Pantograph running under an overhead contact line: ANCF contact and messenger wires with droppers, lumped-mass pantograph, penalty or constraint contact, EN 50318 contact-force statistics" author="railfmu" version="0.1.0" generationTool="railfmu 0.1.0" generationDateAndTime="2026-12-22T00:00:00Z" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="PantographCatenary" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -386,319 +386,327 @@
       <Real declaredType="Length" unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- index 73 -->
-    <ScalarVariable name="pantograph[2].offset" valueReference="72" description="Distance of this pantograph behind the first along the train (used when pantograph.count reaches it; larger than the one before)" causality="parameter" variability="fixed" initial="exact">
-      <Real declaredType="Length" unit="m" displayUnit="mm" min="0" max="2000" start="200"/>
+    <ScalarVariable name="probe.position" valueReference="72" description="A fixed point of the contact wire, its distance along the catenary from the first support, whose uplift probe.uplift reports (the mid-span of a span, for the wave that the pantograph leaves there)" causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="Length" unit="m" displayUnit="mm" min="0" start="0"/>
     </ScalarVariable>
     <!-- index 74 -->
-    <ScalarVariable name="pantograph[2].uplift_force" valueReference="73" description="Additional (control) uplift force on its lowest frame, as pantograph.uplift_force" causality="input" variability="continuous">
-      <Real declaredType="Force" unit="N" displayUnit="kN" start="0"/>
+    <ScalarVariable name="probe.uplift" valueReference="73" description="Uplift of the contact wire at the fixed point probe.position, from its static position" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Length" unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- index 75 -->
-    <ScalarVariable name="pantograph[2].base_z" valueReference="74" description="Vertical displacement of its roof mounting, upwards" causality="input" variability="continuous">
-      <Real declaredType="Length" unit="m" displayUnit="mm" min="-0.5" max="0.5" start="0"/>
+    <ScalarVariable name="pantograph[2].offset" valueReference="74" description="Distance of this pantograph behind the first along the train (used when pantograph.count reaches it; larger than the one before)" causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="Length" unit="m" displayUnit="mm" min="0" max="2000" start="200"/>
     </ScalarVariable>
     <!-- index 76 -->
-    <ScalarVariable name="pantograph[2].base_y" valueReference="75" description="Its lateral displacement from the track centre line, positive to the left" causality="input" variability="continuous">
-      <Real declaredType="Length" unit="m" displayUnit="mm" min="-0.5" max="0.5" start="0"/>
+    <ScalarVariable name="pantograph[2].uplift_force" valueReference="75" description="Additional (control) uplift force on its lowest frame, as pantograph.uplift_force" causality="input" variability="continuous">
+      <Real declaredType="Force" unit="N" displayUnit="kN" start="0"/>
     </ScalarVariable>
     <!-- index 77 -->
-    <ScalarVariable name="pantograph[2].contact.force" valueReference="76" description="Its contact force (unfiltered)" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="Force" unit="N" displayUnit="kN"/>
+    <ScalarVariable name="pantograph[2].base_z" valueReference="76" description="Vertical displacement of its roof mounting, upwards" causality="input" variability="continuous">
+      <Real declaredType="Length" unit="m" displayUnit="mm" min="-0.5" max="0.5" start="0"/>
     </ScalarVariable>
     <!-- index 78 -->
-    <ScalarVariable name="pantograph[2].contact.force_filtered" valueReference="77" description="Its contact force low-pass filtered at 20 Hz (4th-order Butterworth)" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="Force" unit="N" displayUnit="kN"/>
+    <ScalarVariable name="pantograph[2].base_y" valueReference="77" description="Its lateral displacement from the track centre line, positive to the left" causality="input" variability="continuous">
+      <Real declaredType="Length" unit="m" displayUnit="mm" min="-0.5" max="0.5" start="0"/>
     </ScalarVariable>
     <!-- index 79 -->
-    <ScalarVariable name="pantograph[2].contact.loss" valueReference="78" description="Its pan-head has lost contact with the wire" causality="output" variability="discrete" initial="calculated">
-      <Boolean/>
+    <ScalarVariable name="pantograph[2].contact.force" valueReference="78" description="Its contact force (unfiltered)" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Force" unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 80 -->
-    <ScalarVariable name="pantograph[2].contact.position" valueReference="79" description="Distance of its contact point along the catenary from the first support" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="Length" unit="m" displayUnit="mm"/>
+    <ScalarVariable name="pantograph[2].contact.force_filtered" valueReference="79" description="Its contact force low-pass filtered at 20 Hz (4th-order Butterworth)" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Force" unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 81 -->
-    <ScalarVariable name="pantograph[2].contact.lateral" valueReference="80" description="Lateral position of its contact point on its pan-head, as contact.lateral" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="Length" unit="m" displayUnit="mm"/>
+    <ScalarVariable name="pantograph[2].contact.loss" valueReference="80" description="Its pan-head has lost contact with the wire" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
     </ScalarVariable>
     <!-- index 82 -->
-    <ScalarVariable name="pantograph[2].head_z" valueReference="81" description="Height of its pan-head above the rail" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="pantograph[2].contact.position" valueReference="81" description="Distance of its contact point along the catenary from the first support" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Length" unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- index 83 -->
-    <ScalarVariable name="pantograph[2].contact_wire.uplift" valueReference="82" description="Uplift of the contact wire at its contact point, from its static position" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="pantograph[2].contact.lateral" valueReference="82" description="Lateral position of its contact point on its pan-head, as contact.lateral" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Length" unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- index 84 -->
-    <ScalarVariable name="pantograph[2].base_force" valueReference="83" description="Its force on the roof, positive downwards" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="Force" unit="N" displayUnit="kN"/>
+    <ScalarVariable name="pantograph[2].head_z" valueReference="83" description="Height of its pan-head above the rail" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Length" unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- index 85 -->
-    <ScalarVariable name="pantograph[2].stats.mean" valueReference="84" description="Mean of its filtered contact force over the evaluated spans (so far)" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="Force" unit="N" displayUnit="kN"/>
+    <ScalarVariable name="pantograph[2].contact_wire.uplift" valueReference="84" description="Uplift of the contact wire at its contact point, from its static position" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Length" unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- index 86 -->
-    <ScalarVariable name="pantograph[2].stats.std" valueReference="85" description="Standard deviation of its filtered contact force over the evaluated spans" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="pantograph[2].base_force" valueReference="85" description="Its force on the roof, positive downwards" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Force" unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 87 -->
-    <ScalarVariable name="pantograph[2].stats.max" valueReference="86" description="Maximum of its filtered contact force over the evaluated spans" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="pantograph[2].stats.mean" valueReference="86" description="Mean of its filtered contact force over the evaluated spans (so far)" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Force" unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 88 -->
-    <ScalarVariable name="pantograph[2].stats.min" valueReference="87" description="Minimum of its filtered contact force over the evaluated spans" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="pantograph[2].stats.std" valueReference="87" description="Standard deviation of its filtered contact force over the evaluated spans" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Force" unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 89 -->
-    <ScalarVariable name="pantograph[2].stats.stat_max" valueReference="88" description="Its statistical maximum, mean + 3 std" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="pantograph[2].stats.max" valueReference="88" description="Maximum of its filtered contact force over the evaluated spans" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Force" unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 90 -->
-    <ScalarVariable name="pantograph[2].stats.stat_min" valueReference="89" description="Its statistical minimum, mean - 3 std" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="pantograph[2].stats.min" valueReference="89" description="Minimum of its filtered contact force over the evaluated spans" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Force" unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 91 -->
-    <ScalarVariable name="pantograph[2].stats.loss_percent" valueReference="90" description="Share of the time in the evaluated spans with loss of its contact, in percent" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="Ratio" unit="1"/>
+    <ScalarVariable name="pantograph[2].stats.stat_max" valueReference="90" description="Its statistical maximum, mean + 3 std" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Force" unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 92 -->
-    <ScalarVariable name="pantograph[2].stats.support_uplift_max" valueReference="91" description="Largest uplift of the contact wire at a support of the evaluated spans while this pantograph is the nearest to it" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="Length" unit="m" displayUnit="mm"/>
+    <ScalarVariable name="pantograph[2].stats.stat_min" valueReference="91" description="Its statistical minimum, mean - 3 std" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Force" unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 93 -->
-    <ScalarVariable name="pantograph[3].offset" valueReference="92" description="Distance of this pantograph behind the first along the train (used when pantograph.count reaches it; larger than the one before)" causality="parameter" variability="fixed" initial="exact">
-      <Real declaredType="Length" unit="m" displayUnit="mm" min="0" max="2000" start="400"/>
+    <ScalarVariable name="pantograph[2].stats.loss_percent" valueReference="92" description="Share of the time in the evaluated spans with loss of its contact, in percent" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Ratio" unit="1"/>
     </ScalarVariable>
     <!-- index 94 -->
-    <ScalarVariable name="pantograph[3].uplift_force" valueReference="93" description="Additional (control) uplift force on its lowest frame, as pantograph.uplift_force" causality="input" variability="continuous">
-      <Real declaredType="Force" unit="N" displayUnit="kN" start="0"/>
+    <ScalarVariable name="pantograph[2].stats.support_uplift_max" valueReference="93" description="Largest uplift of the contact wire at a support of the evaluated spans while this pantograph is the nearest to it" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Length" unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- index 95 -->
-    <ScalarVariable name="pantograph[3].base_z" valueReference="94" description="Vertical displacement of its roof mounting, upwards" causality="input" variability="continuous">
-      <Real declaredType="Length" unit="m" displayUnit="mm" min="-0.5" max="0.5" start="0"/>
+    <ScalarVariable name="pantograph[3].offset" valueReference="94" description="Distance of this pantograph behind the first along the train (used when pantograph.count reaches it; larger than the one before)" causality="parameter" variability="fixed" initial="exact">
+      <Real declaredType="Length" unit="m" displayUnit="mm" min="0" max="2000" start="400"/>
     </ScalarVariable>
     <!-- index 96 -->
-    <ScalarVariable name="pantograph[3].base_y" valueReference="95" description="Its lateral displacement from the track centre line, positive to the left" causality="input" variability="continuous">
-      <Real declaredType="Length" unit="m" displayUnit="mm" min="-0.5" max="0.5" start="0"/>
+    <ScalarVariable name="pantograph[3].uplift_force" valueReference="95" description="Additional (control) uplift force on its lowest frame, as pantograph.uplift_force" causality="input" variability="continuous">
+      <Real declaredType="Force" unit="N" displayUnit="kN" start="0"/>
     </ScalarVariable>
     <!-- index 97 -->
-    <ScalarVariable name="pantograph[3].contact.force" valueReference="96" description="Its contact force (unfiltered)" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="Force" unit="N" displayUnit="kN"/>
+    <ScalarVariable name="pantograph[3].base_z" valueReference="96" description="Vertical displacement of its roof mounting, upwards" causality="input" variability="continuous">
+      <Real declaredType="Length" unit="m" displayUnit="mm" min="-0.5" max="0.5" start="0"/>
     </ScalarVariable>
     <!-- index 98 -->
-    <ScalarVariable name="pantograph[3].contact.force_filtered" valueReference="97" description="Its contact force low-pass filtered at 20 Hz (4th-order Butterworth)" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="Force" unit="N" displayUnit="kN"/>
+    <ScalarVariable name="pantograph[3].base_y" valueReference="97" description="Its lateral displacement from the track centre line, positive to the left" causality="input" variability="continuous">
+      <Real declaredType="Length" unit="m" displayUnit="mm" min="-0.5" max="0.5" start="0"/>
     </ScalarVariable>
     <!-- index 99 -->
-    <ScalarVariable name="pantograph[3].contact.loss" valueReference="98" description="Its pan-head has lost contact with the wire" causality="output" variability="discrete" initial="calculated">
-      <Boolean/>
+    <ScalarVariable name="pantograph[3].contact.force" valueReference="98" description="Its contact force (unfiltered)" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Force" unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 100 -->
-    <ScalarVariable name="pantograph[3].contact.position" valueReference="99" description="Distance of its contact point along the catenary from the first support" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="Length" unit="m" displayUnit="mm"/>
+    <ScalarVariable name="pantograph[3].contact.force_filtered" valueReference="99" description="Its contact force low-pass filtered at 20 Hz (4th-order Butterworth)" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Force" unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 101 -->
-    <ScalarVariable name="pantograph[3].contact.lateral" valueReference="100" description="Lateral position of its contact point on its pan-head, as contact.lateral" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="Length" unit="m" displayUnit="mm"/>
+    <ScalarVariable name="pantograph[3].contact.loss" valueReference="100" description="Its pan-head has lost contact with the wire" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
     </ScalarVariable>
     <!-- index 102 -->
-    <ScalarVariable name="pantograph[3].head_z" valueReference="101" description="Height of its pan-head above the rail" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="pantograph[3].contact.position" valueReference="101" description="Distance of its contact point along the catenary from the first support" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Length" unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- index 103 -->
-    <ScalarVariable name="pantograph[3].contact_wire.uplift" valueReference="102" description="Uplift of the contact wire at its contact point, from its static position" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="pantograph[3].contact.lateral" valueReference="102" description="Lateral position of its contact point on its pan-head, as contact.lateral" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Length" unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- index 104 -->
-    <ScalarVariable name="pantograph[3].base_force" valueReference="103" description="Its force on the roof, positive downwards" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="Force" unit="N" displayUnit="kN"/>
+    <ScalarVariable name="pantograph[3].head_z" valueReference="103" description="Height of its pan-head above the rail" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Length" unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- index 105 -->
-    <ScalarVariable name="pantograph[3].stats.mean" valueReference="104" description="Mean of its filtered contact force over the evaluated spans (so far)" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="Force" unit="N" displayUnit="kN"/>
+    <ScalarVariable name="pantograph[3].contact_wire.uplift" valueReference="104" description="Uplift of the contact wire at its contact point, from its static position" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Length" unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- index 106 -->
-    <ScalarVariable name="pantograph[3].stats.std" valueReference="105" description="Standard deviation of its filtered contact force over the evaluated spans" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="pantograph[3].base_force" valueReference="105" description="Its force on the roof, positive downwards" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Force" unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 107 -->
-    <ScalarVariable name="pantograph[3].stats.max" valueReference="106" description="Maximum of its filtered contact force over the evaluated spans" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="pantograph[3].stats.mean" valueReference="106" description="Mean of its filtered contact force over the evaluated spans (so far)" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Force" unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 108 -->
-    <ScalarVariable name="pantograph[3].stats.min" valueReference="107" description="Minimum of its filtered contact force over the evaluated spans" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="pantograph[3].stats.std" valueReference="107" description="Standard deviation of its filtered contact force over the evaluated spans" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Force" unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 109 -->
-    <ScalarVariable name="pantograph[3].stats.stat_max" valueReference="108" description="Its statistical maximum, mean + 3 std" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="pantograph[3].stats.max" valueReference="108" description="Maximum of its filtered contact force over the evaluated spans" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Force" unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 110 -->
-    <ScalarVariable name="pantograph[3].stats.stat_min" valueReference="109" description="Its statistical minimum, mean - 3 std" causality="output" variability="continuous" initial="calculated">
+    <ScalarVariable name="pantograph[3].stats.min" valueReference="109" description="Minimum of its filtered contact force over the evaluated spans" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Force" unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 111 -->
-    <ScalarVariable name="pantograph[3].stats.loss_percent" valueReference="110" description="Share of the time in the evaluated spans with loss of its contact, in percent" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="Ratio" unit="1"/>
+    <ScalarVariable name="pantograph[3].stats.stat_max" valueReference="110" description="Its statistical maximum, mean + 3 std" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Force" unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 112 -->
-    <ScalarVariable name="pantograph[3].stats.support_uplift_max" valueReference="111" description="Largest uplift of the contact wire at a support of the evaluated spans while this pantograph is the nearest to it" causality="output" variability="continuous" initial="calculated">
-      <Real declaredType="Length" unit="m" displayUnit="mm"/>
+    <ScalarVariable name="pantograph[3].stats.stat_min" valueReference="111" description="Its statistical minimum, mean - 3 std" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Force" unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 113 -->
-    <ScalarVariable name="catenary.spans.used" valueReference="112" description="Value in force of the parameter named without .used: its own where set, else the line&apos;s or the pantograph&apos;s (per span or support: the largest; a stage the pantograph lacks: 0)" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Integer/>
+    <ScalarVariable name="pantograph[3].stats.loss_percent" valueReference="112" description="Share of the time in the evaluated spans with loss of its contact, in percent" causality="output" variability="continuous" initial="calculated">
+      <Real declaredType="Ratio" unit="1"/>
     </ScalarVariable>
     <!-- index 114 -->
-    <ScalarVariable name="catenary.span_length.used" valueReference="113" description="Value in force of the parameter named without .used: its own where set, else the line&apos;s or the pantograph&apos;s (per span or support: the largest; a stage the pantograph lacks: 0)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="pantograph[3].stats.support_uplift_max" valueReference="113" description="Largest uplift of the contact wire at a support of the evaluated spans while this pantograph is the nearest to it" causality="output" variability="continuous" initial="calculated">
       <Real declaredType="Length" unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- index 115 -->
-    <ScalarVariable name="contact_wire.mass_per_length.used" valueReference="114" description="Value in force of the parameter named without .used: its own where set, else the line&apos;s or the pantograph&apos;s (per span or support: the largest; a stage the pantograph lacks: 0)" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real declaredType="MassPerLength" unit="kg/m"/>
+    <ScalarVariable name="catenary.spans.used" valueReference="114" description="Value in force of the parameter named without .used: its own where set, else the line&apos;s or the pantograph&apos;s (per span or support: the largest; a stage the pantograph lacks: 0)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Integer/>
     </ScalarVariable>
     <!-- index 116 -->
-    <ScalarVariable name="contact_wire.tension.used" valueReference="115" description="Value in force of the parameter named without .used: its own where set, else the line&apos;s or the pantograph&apos;s (per span or support: the largest; a stage the pantograph lacks: 0)" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real declaredType="Force" unit="N" displayUnit="kN"/>
+    <ScalarVariable name="catenary.span_length.used" valueReference="115" description="Value in force of the parameter named without .used: its own where set, else the line&apos;s or the pantograph&apos;s (per span or support: the largest; a stage the pantograph lacks: 0)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real declaredType="Length" unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- index 117 -->
-    <ScalarVariable name="contact_wire.EA.used" valueReference="116" description="Value in force of the parameter named without .used: its own where set, else the line&apos;s or the pantograph&apos;s (per span or support: the largest; a stage the pantograph lacks: 0)" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real declaredType="Force" unit="N" displayUnit="kN"/>
-    </ScalarVariable>
-    <!-- index 118 -->
-    <ScalarVariable name="contact_wire.EI.used" valueReference="117" description="Value in force of the parameter named without .used: its own where set, else the line&apos;s or the pantograph&apos;s (per span or support: the largest; a stage the pantograph lacks: 0)" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real declaredType="BendingStiffness" unit="N.m2"/>
-    </ScalarVariable>
-    <!-- index 119 -->
-    <ScalarVariable name="messenger_wire.mass_per_length.used" valueReference="118" description="Value in force of the parameter named without .used: its own where set, else the line&apos;s or the pantograph&apos;s (per span or support: the largest; a stage the pantograph lacks: 0)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="contact_wire.mass_per_length.used" valueReference="116" description="Value in force of the parameter named without .used: its own where set, else the line&apos;s or the pantograph&apos;s (per span or support: the largest; a stage the pantograph lacks: 0)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real declaredType="MassPerLength" unit="kg/m"/>
     </ScalarVariable>
+    <!-- index 118 -->
+    <ScalarVariable name="contact_wire.tension.used" valueReference="117" description="Value in force of the parameter named without .used: its own where set, else the line&apos;s or the pantograph&apos;s (per span or support: the largest; a stage the pantograph lacks: 0)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real declaredType="Force" unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- index 119 -->
+    <ScalarVariable name="contact_wire.EA.used" valueReference="118" description="Value in force of the parameter named without .used: its own where set, else the line&apos;s or the pantograph&apos;s (per span or support: the largest; a stage the pantograph lacks: 0)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real declaredType="Force" unit="N" displayUnit="kN"/>
+    </ScalarVariable>
     <!-- index 120 -->
-    <ScalarVariable name="messenger_wire.tension.used" valueReference="119" description="Value in force of the parameter named without .used: its own where set, else the line&apos;s or the pantograph&apos;s (per span or support: the largest; a stage the pantograph lacks: 0)" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real declaredType="Force" unit="N" displayUnit="kN"/>
-    </ScalarVariable>
-    <!-- index 121 -->
-    <ScalarVariable name="messenger_wire.EA.used" valueReference="120" description="Value in force of the parameter named without .used: its own where set, else the line&apos;s or the pantograph&apos;s (per span or support: the largest; a stage the pantograph lacks: 0)" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real declaredType="Force" unit="N" displayUnit="kN"/>
-    </ScalarVariable>
-    <!-- index 122 -->
-    <ScalarVariable name="messenger_wire.EI.used" valueReference="121" description="Value in force of the parameter named without .used: its own where set, else the line&apos;s or the pantograph&apos;s (per span or support: the largest; a stage the pantograph lacks: 0)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="contact_wire.EI.used" valueReference="119" description="Value in force of the parameter named without .used: its own where set, else the line&apos;s or the pantograph&apos;s (per span or support: the largest; a stage the pantograph lacks: 0)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real declaredType="BendingStiffness" unit="N.m2"/>
     </ScalarVariable>
+    <!-- index 121 -->
+    <ScalarVariable name="messenger_wire.mass_per_length.used" valueReference="120" description="Value in force of the parameter named without .used: its own where set, else the line&apos;s or the pantograph&apos;s (per span or support: the largest; a stage the pantograph lacks: 0)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real declaredType="MassPerLength" unit="kg/m"/>
+    </ScalarVariable>
+    <!-- index 122 -->
+    <ScalarVariable name="messenger_wire.tension.used" valueReference="121" description="Value in force of the parameter named without .used: its own where set, else the line&apos;s or the pantograph&apos;s (per span or support: the largest; a stage the pantograph lacks: 0)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real declaredType="Force" unit="N" displayUnit="kN"/>
+    </ScalarVariable>
     <!-- index 123 -->
-    <ScalarVariable name="catenary.encumbrance.used" valueReference="122" description="Value in force of the parameter named without .used: its own where set, else the line&apos;s or the pantograph&apos;s (per span or support: the largest; a stage the pantograph lacks: 0)" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real declaredType="Length" unit="m" displayUnit="mm"/>
+    <ScalarVariable name="messenger_wire.EA.used" valueReference="122" description="Value in force of the parameter named without .used: its own where set, else the line&apos;s or the pantograph&apos;s (per span or support: the largest; a stage the pantograph lacks: 0)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real declaredType="Force" unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 124 -->
-    <ScalarVariable name="catenary.contact_wire_height.used" valueReference="123" description="Value in force of the parameter named without .used: its own where set, else the line&apos;s or the pantograph&apos;s (per span or support: the largest; a stage the pantograph lacks: 0)" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real declaredType="Length" unit="m" displayUnit="mm"/>
+    <ScalarVariable name="messenger_wire.EI.used" valueReference="123" description="Value in force of the parameter named without .used: its own where set, else the line&apos;s or the pantograph&apos;s (per span or support: the largest; a stage the pantograph lacks: 0)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real declaredType="BendingStiffness" unit="N.m2"/>
     </ScalarVariable>
     <!-- index 125 -->
-    <ScalarVariable name="catenary.presag.used" valueReference="124" description="Value in force of the parameter named without .used: its own where set, else the line&apos;s or the pantograph&apos;s (per span or support: the largest; a stage the pantograph lacks: 0)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="catenary.encumbrance.used" valueReference="124" description="Value in force of the parameter named without .used: its own where set, else the line&apos;s or the pantograph&apos;s (per span or support: the largest; a stage the pantograph lacks: 0)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real declaredType="Length" unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- index 126 -->
-    <ScalarVariable name="dropper.mass_per_length.used" valueReference="125" description="Value in force of the parameter named without .used: its own where set, else the line&apos;s or the pantograph&apos;s (per span or support: the largest; a stage the pantograph lacks: 0)" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real declaredType="MassPerLength" unit="kg/m"/>
+    <ScalarVariable name="catenary.contact_wire_height.used" valueReference="125" description="Value in force of the parameter named without .used: its own where set, else the line&apos;s or the pantograph&apos;s (per span or support: the largest; a stage the pantograph lacks: 0)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real declaredType="Length" unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- index 127 -->
-    <ScalarVariable name="dropper.stiffness.used" valueReference="126" description="Value in force of the parameter named without .used: its own where set, else the line&apos;s or the pantograph&apos;s (per span or support: the largest; a stage the pantograph lacks: 0)" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real declaredType="TranslationalStiffness" unit="N/m" displayUnit="kN/mm"/>
+    <ScalarVariable name="catenary.presag.used" valueReference="126" description="Value in force of the parameter named without .used: its own where set, else the line&apos;s or the pantograph&apos;s (per span or support: the largest; a stage the pantograph lacks: 0)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real declaredType="Length" unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- index 128 -->
-    <ScalarVariable name="dropper.EA.used" valueReference="127" description="Value in force of the parameter named without .used: its own where set, else the line&apos;s or the pantograph&apos;s (per span or support: the largest; a stage the pantograph lacks: 0)" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real declaredType="Force" unit="N" displayUnit="kN"/>
+    <ScalarVariable name="dropper.mass_per_length.used" valueReference="127" description="Value in force of the parameter named without .used: its own where set, else the line&apos;s or the pantograph&apos;s (per span or support: the largest; a stage the pantograph lacks: 0)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real declaredType="MassPerLength" unit="kg/m"/>
     </ScalarVariable>
     <!-- index 129 -->
-    <ScalarVariable name="clamp.mass_contact.used" valueReference="128" description="Value in force of the parameter named without .used: its own where set, else the line&apos;s or the pantograph&apos;s (per span or support: the largest; a stage the pantograph lacks: 0)" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real declaredType="Mass" unit="kg"/>
+    <ScalarVariable name="dropper.stiffness.used" valueReference="128" description="Value in force of the parameter named without .used: its own where set, else the line&apos;s or the pantograph&apos;s (per span or support: the largest; a stage the pantograph lacks: 0)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real declaredType="TranslationalStiffness" unit="N/m" displayUnit="kN/mm"/>
     </ScalarVariable>
     <!-- index 130 -->
-    <ScalarVariable name="clamp.mass_messenger.used" valueReference="129" description="Value in force of the parameter named without .used: its own where set, else the line&apos;s or the pantograph&apos;s (per span or support: the largest; a stage the pantograph lacks: 0)" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real declaredType="Mass" unit="kg"/>
+    <ScalarVariable name="dropper.EA.used" valueReference="129" description="Value in force of the parameter named without .used: its own where set, else the line&apos;s or the pantograph&apos;s (per span or support: the largest; a stage the pantograph lacks: 0)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real declaredType="Force" unit="N" displayUnit="kN"/>
     </ScalarVariable>
     <!-- index 131 -->
-    <ScalarVariable name="steady_arm.mass.used" valueReference="130" description="Value in force of the parameter named without .used: its own where set, else the line&apos;s or the pantograph&apos;s (per span or support: the largest; a stage the pantograph lacks: 0)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="clamp.mass_contact.used" valueReference="130" description="Value in force of the parameter named without .used: its own where set, else the line&apos;s or the pantograph&apos;s (per span or support: the largest; a stage the pantograph lacks: 0)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real declaredType="Mass" unit="kg"/>
     </ScalarVariable>
     <!-- index 132 -->
-    <ScalarVariable name="steady_arm.stiffness.used" valueReference="131" description="Value in force of the parameter named without .used: its own where set, else the line&apos;s or the pantograph&apos;s (per span or support: the largest; a stage the pantograph lacks: 0)" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real declaredType="TranslationalStiffness" unit="N/m" displayUnit="kN/mm"/>
+    <ScalarVariable name="clamp.mass_messenger.used" valueReference="131" description="Value in force of the parameter named without .used: its own where set, else the line&apos;s or the pantograph&apos;s (per span or support: the largest; a stage the pantograph lacks: 0)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real declaredType="Mass" unit="kg"/>
     </ScalarVariable>
     <!-- index 133 -->
-    <ScalarVariable name="messenger_support.stiffness.used" valueReference="132" description="Value in force of the parameter named without .used: its own where set, else the line&apos;s or the pantograph&apos;s (per span or support: the largest; a stage the pantograph lacks: 0)" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real declaredType="TranslationalStiffness" unit="N/m" displayUnit="kN/mm"/>
+    <ScalarVariable name="steady_arm.mass.used" valueReference="132" description="Value in force of the parameter named without .used: its own where set, else the line&apos;s or the pantograph&apos;s (per span or support: the largest; a stage the pantograph lacks: 0)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real declaredType="Mass" unit="kg"/>
     </ScalarVariable>
     <!-- index 134 -->
-    <ScalarVariable name="damping.alpha.used" valueReference="133" description="Value in force of the parameter named without .used: its own where set, else the line&apos;s or the pantograph&apos;s (per span or support: the largest; a stage the pantograph lacks: 0)" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real declaredType="Rate" unit="1/s"/>
+    <ScalarVariable name="steady_arm.stiffness.used" valueReference="133" description="Value in force of the parameter named without .used: its own where set, else the line&apos;s or the pantograph&apos;s (per span or support: the largest; a stage the pantograph lacks: 0)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real declaredType="TranslationalStiffness" unit="N/m" displayUnit="kN/mm"/>
     </ScalarVariable>
     <!-- index 135 -->
-    <ScalarVariable name="damping.beta.used" valueReference="134" description="Value in force of the parameter named without .used: its own where set, else the line&apos;s or the pantograph&apos;s (per span or support: the largest; a stage the pantograph lacks: 0)" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real declaredType="Time" unit="s"/>
+    <ScalarVariable name="messenger_support.stiffness.used" valueReference="134" description="Value in force of the parameter named without .used: its own where set, else the line&apos;s or the pantograph&apos;s (per span or support: the largest; a stage the pantograph lacks: 0)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real declaredType="TranslationalStiffness" unit="N/m" displayUnit="kN/mm"/>
     </ScalarVariable>
     <!-- index 136 -->
-    <ScalarVariable name="catenary.element_length.used" valueReference="135" description="Value in force of the parameter named without .used: its own where set, else the line&apos;s or the pantograph&apos;s (per span or support: the largest; a stage the pantograph lacks: 0)" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real declaredType="Length" unit="m" displayUnit="mm"/>
+    <ScalarVariable name="damping.alpha.used" valueReference="135" description="Value in force of the parameter named without .used: its own where set, else the line&apos;s or the pantograph&apos;s (per span or support: the largest; a stage the pantograph lacks: 0)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real declaredType="Rate" unit="1/s"/>
     </ScalarVariable>
     <!-- index 137 -->
-    <ScalarVariable name="stats.first_span.used" valueReference="136" description="Value in force of the parameter named without .used: its own where set, else the line&apos;s or the pantograph&apos;s (per span or support: the largest; a stage the pantograph lacks: 0)" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Integer/>
+    <ScalarVariable name="damping.beta.used" valueReference="136" description="Value in force of the parameter named without .used: its own where set, else the line&apos;s or the pantograph&apos;s (per span or support: the largest; a stage the pantograph lacks: 0)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real declaredType="Time" unit="s"/>
     </ScalarVariable>
     <!-- index 138 -->
-    <ScalarVariable name="stats.last_span.used" valueReference="137" description="Value in force of the parameter named without .used: its own where set, else the line&apos;s or the pantograph&apos;s (per span or support: the largest; a stage the pantograph lacks: 0)" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Integer/>
+    <ScalarVariable name="catenary.element_length.used" valueReference="137" description="Value in force of the parameter named without .used: its own where set, else the line&apos;s or the pantograph&apos;s (per span or support: the largest; a stage the pantograph lacks: 0)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real declaredType="Length" unit="m" displayUnit="mm"/>
     </ScalarVariable>
     <!-- index 139 -->
-    <ScalarVariable name="pantograph.masses.used" valueReference="138" description="Value in force of the parameter named without .used: its own where set, else the line&apos;s or the pantograph&apos;s (per span or support: the largest; a stage the pantograph lacks: 0)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="stats.first_span.used" valueReference="138" description="Value in force of the parameter named without .used: its own where set, else the line&apos;s or the pantograph&apos;s (per span or support: the largest; a stage the pantograph lacks: 0)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Integer/>
     </ScalarVariable>
     <!-- index 140 -->
-    <ScalarVariable name="pantograph.m1.used" valueReference="139" description="Value in force of the parameter named without .used: its own where set, else the line&apos;s or the pantograph&apos;s (per span or support: the largest; a stage the pantograph lacks: 0)" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real declaredType="Mass" unit="kg"/>
+    <ScalarVariable name="stats.last_span.used" valueReference="139" description="Value in force of the parameter named without .used: its own where set, else the line&apos;s or the pantograph&apos;s (per span or support: the largest; a stage the pantograph lacks: 0)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Integer/>
     </ScalarVariable>
     <!-- index 141 -->
-    <ScalarVariable name="pantograph.k1.used" valueReference="140" description="Value in force of the parameter named without .used: its own where set, else the line&apos;s or the pantograph&apos;s (per span or support: the largest; a stage the pantograph lacks: 0)" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real declaredType="TranslationalStiffness" unit="N/m" displayUnit="kN/mm"/>
+    <ScalarVariable name="pantograph.masses.used" valueReference="140" description="Value in force of the parameter named without .used: its own where set, else the line&apos;s or the pantograph&apos;s (per span or support: the largest; a stage the pantograph lacks: 0)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Integer/>
     </ScalarVariable>
     <!-- index 142 -->
-    <ScalarVariable name="pantograph.c1.used" valueReference="141" description="Value in force of the parameter named without .used: its own where set, else the line&apos;s or the pantograph&apos;s (per span or support: the largest; a stage the pantograph lacks: 0)" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real declaredType="TranslationalDamping" unit="N.s/m" displayUnit="kN.s/m"/>
+    <ScalarVariable name="pantograph.m1.used" valueReference="141" description="Value in force of the parameter named without .used: its own where set, else the line&apos;s or the pantograph&apos;s (per span or support: the largest; a stage the pantograph lacks: 0)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real declaredType="Mass" unit="kg"/>
     </ScalarVariable>
     <!-- index 143 -->
-    <ScalarVariable name="pantograph.m2.used" valueReference="142" description="Value in force of the parameter named without .used: its own where set, else the line&apos;s or the pantograph&apos;s (per span or support: the largest; a stage the pantograph lacks: 0)" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real declaredType="Mass" unit="kg"/>
+    <ScalarVariable name="pantograph.k1.used" valueReference="142" description="Value in force of the parameter named without .used: its own where set, else the line&apos;s or the pantograph&apos;s (per span or support: the largest; a stage the pantograph lacks: 0)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real declaredType="TranslationalStiffness" unit="N/m" displayUnit="kN/mm"/>
     </ScalarVariable>
     <!-- index 144 -->
-    <ScalarVariable name="pantograph.k2.used" valueReference="143" description="Value in force of the parameter named without .used: its own where set, else the line&apos;s or the pantograph&apos;s (per span or support: the largest; a stage the pantograph lacks: 0)" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real declaredType="TranslationalStiffness" unit="N/m" displayUnit="kN/mm"/>
+    <ScalarVariable name="pantograph.c1.used" valueReference="143" description="Value in force of the parameter named without .used: its own where set, else the line&apos;s or the pantograph&apos;s (per span or support: the largest; a stage the pantograph lacks: 0)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real declaredType="TranslationalDamping" unit="N.s/m" displayUnit="kN.s/m"/>
     </ScalarVariable>
     <!-- index 145 -->
-    <ScalarVariable name="pantograph.c2.used" valueReference="144" description="Value in force of the parameter named without .used: its own where set, else the line&apos;s or the pantograph&apos;s (per span or support: the largest; a stage the pantograph lacks: 0)" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real declaredType="TranslationalDamping" unit="N.s/m" displayUnit="kN.s/m"/>
-    </ScalarVariable>
-    <!-- index 146 -->
-    <ScalarVariable name="pantograph.m3.used" valueReference="145" description="Value in force of the parameter named without .used: its own where set, else the line&apos;s or the pantograph&apos;s (per span or support: the largest; a stage the pantograph lacks: 0)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="pantograph.m2.used" valueReference="144" description="Value in force of the parameter named without .used: its own where set, else the line&apos;s or the pantograph&apos;s (per span or support: the largest; a stage the pantograph lacks: 0)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real declaredType="Mass" unit="kg"/>
     </ScalarVariable>
-    <!-- index 147 -->
-    <ScalarVariable name="pantograph.k3.used" valueReference="146" description="Value in force of the parameter named without .used: its own where set, else the line&apos;s or the pantograph&apos;s (per span or support: the largest; a stage the pantograph lacks: 0)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <!-- index 146 -->
+    <ScalarVariable name="pantograph.k2.used" valueReference="145" description="Value in force of the parameter named without .used: its own where set, else the line&apos;s or the pantograph&apos;s (per span or support: the largest; a stage the pantograph lacks: 0)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real declaredType="TranslationalStiffness" unit="N/m" displayUnit="kN/mm"/>
     </ScalarVariable>
-    <!-- index 148 -->
-    <ScalarVariable name="pantograph.c3.used" valueReference="147" description="Value in force of the parameter named without .used: its own where set, else the line&apos;s or the pantograph&apos;s (per span or support: the largest; a stage the pantograph lacks: 0)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <!-- index 147 -->
+    <ScalarVariable name="pantograph.c2.used" valueReference="146" description="Value in force of the parameter named without .used: its own where set, else the line&apos;s or the pantograph&apos;s (per span or support: the largest; a stage the pantograph lacks: 0)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real declaredType="TranslationalDamping" unit="N.s/m" displayUnit="kN.s/m"/>
     </ScalarVariable>
+    <!-- index 148 -->
+    <ScalarVariable name="pantograph.m3.used" valueReference="147" description="Value in force of the parameter named without .used: its own where set, else the line&apos;s or the pantograph&apos;s (per span or support: the largest; a stage the pantograph lacks: 0)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real declaredType="Mass" unit="kg"/>
+    </ScalarVariable>
     <!-- index 149 -->
-    <ScalarVariable name="pantograph.static_uplift.used" valueReference="148" description="Value in force of the parameter named without .used: its own where set, else the line&apos;s or the pantograph&apos;s (per span or support: the largest; a stage the pantograph lacks: 0)" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real declaredType="Force" unit="N" displayUnit="kN"/>
+    <ScalarVariable name="pantograph.k3.used" valueReference="148" description="Value in force of the parameter named without .used: its own where set, else the line&apos;s or the pantograph&apos;s (per span or support: the largest; a stage the pantograph lacks: 0)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real declaredType="TranslationalStiffness" unit="N/m" displayUnit="kN/mm"/>
     </ScalarVariable>
     <!-- index 150 -->
-    <ScalarVariable name="pantograph.aero_coefficient.used" valueReference="149" description="Value in force of the parameter named without .used: its own where set, else the line&apos;s or the pantograph&apos;s (per span or support: the largest; a stage the pantograph lacks: 0)" causality="calculatedParameter" variability="fixed" initial="calculated">
-      <Real declaredType="AerodynamicCoefficient" unit="N.s2/m2"/>
+    <ScalarVariable name="pantograph.c3.used" valueReference="149" description="Value in force of the parameter named without .used: its own where set, else the line&apos;s or the pantograph&apos;s (per span or support: the largest; a stage the pantograph lacks: 0)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real declaredType="TranslationalDamping" unit="N.s/m" displayUnit="kN.s/m"/>
     </ScalarVariable>
     <!-- index 151 -->
-    <ScalarVariable name="solver.rho_inf.used" valueReference="150" description="Value in force of the parameter named without .used: its own where set, else the line&apos;s or the pantograph&apos;s (per span or support: the largest; a stage the pantograph lacks: 0)" causality="calculatedParameter" variability="fixed" initial="calculated">
+    <ScalarVariable name="pantograph.static_uplift.used" valueReference="150" description="Value in force of the parameter named without .used: its own where set, else the line&apos;s or the pantograph&apos;s (per span or support: the largest; a stage the pantograph lacks: 0)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real declaredType="Force" unit="N" displayUnit="kN"/>
+    </ScalarVariable>
+    <!-- index 152 -->
+    <ScalarVariable name="pantograph.aero_coefficient.used" valueReference="151" description="Value in force of the parameter named without .used: its own where set, else the line&apos;s or the pantograph&apos;s (per span or support: the largest; a stage the pantograph lacks: 0)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real declaredType="AerodynamicCoefficient" unit="N.s2/m2"/>
+    </ScalarVariable>
+    <!-- index 153 -->
+    <ScalarVariable name="solver.rho_inf.used" valueReference="152" description="Value in force of the parameter named without .used: its own where set, else the line&apos;s or the pantograph&apos;s (per span or support: the largest; a stage the pantograph lacks: 0)" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real/>
     </ScalarVariable>
   </ModelVariables>
@@ -720,8 +728,7 @@
       <Unknown index="63" dependencies="" dependenciesKind=""/>
       <Unknown index="64" dependencies="" dependenciesKind=""/>
       <Unknown index="72" dependencies="" dependenciesKind=""/>
-      <Unknown index="77" dependencies="" dependenciesKind=""/>
-      <Unknown index="78" dependencies="" dependenciesKind=""/>
+      <Unknown index="74" dependencies="" dependenciesKind=""/>
       <Unknown index="79" dependencies="" dependenciesKind=""/>
       <Unknown index="80" dependencies="" dependenciesKind=""/>
       <Unknown index="81" dependencies="" dependenciesKind=""/>
@@ -736,8 +743,8 @@
       <Unknown index="90" dependencies="" dependenciesKind=""/>
       <Unknown index="91" dependencies="" dependenciesKind=""/>
       <Unknown index="92" dependencies="" dependenciesKind=""/>
-      <Unknown index="97" dependencies="" dependenciesKind=""/>
-      <Unknown index="98" dependencies="" dependenciesKind=""/>
+      <Unknown index="93" dependencies="" dependenciesKind=""/>
+      <Unknown index="94" dependencies="" dependenciesKind=""/>
       <Unknown index="99" dependencies="" dependenciesKind=""/>
       <Unknown index="100" dependencies="" dependenciesKind=""/>
       <Unknown index="101" dependencies="" dependenciesKind=""/>
@@ -752,6 +759,8 @@
       <Unknown index="110" dependencies="" dependenciesKind=""/>
       <Unknown index="111" dependencies="" dependenciesKind=""/>
       <Unknown index="112" dependencies="" dependenciesKind=""/>
+      <Unknown index="113" dependencies="" dependenciesKind=""/>
+      <Unknown index="114" dependencies="" dependenciesKind=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="48"/>
@@ -772,8 +781,7 @@
       <Unknown index="63"/>
       <Unknown index="64"/>
       <Unknown index="72"/>
-      <Unknown index="77"/>
-      <Unknown index="78"/>
+      <Unknown index="74"/>
       <Unknown index="79"/>
       <Unknown index="80"/>
       <Unknown index="81"/>
@@ -788,8 +796,8 @@
       <Unknown index="90"/>
       <Unknown index="91"/>
       <Unknown index="92"/>
-      <Unknown index="97"/>
-      <Unknown index="98"/>
+      <Unknown index="93"/>
+      <Unknown index="94"/>
       <Unknown index="99"/>
       <Unknown index="100"/>
       <Unknown index="101"/>
@@ -843,6 +851,8 @@
       <Unknown index="149"/>
       <Unknown index="150"/>
       <Unknown index="151"/>
+      <Unknown index="152"/>
+      <Unknown index="153"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

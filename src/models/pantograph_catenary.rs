@@ -85,6 +85,8 @@ pub enum V {
     HeadHalfWidth,
     BaseY,
     ContactLateral,
+    ProbePosition,
+    ProbeUplift,
 }
 
 impl From<V> for u32 {
@@ -100,7 +102,7 @@ pub const PANTOGRAPHS: usize = 3;
 
 /// Value reference of the first variable of the trailing pantographs; each takes
 /// [`PER_PANTOGRAPH`] references from there, in the order of [`Refs`].
-const TRAILING_BASE: u32 = V::ContactLateral as u32 + 1;
+const TRAILING_BASE: u32 = V::ProbeUplift as u32 + 1;
 const PER_PANTOGRAPH: u32 = 20;
 
 /// The value references of one pantograph's variables.
@@ -334,6 +336,8 @@ fn variables() -> Vec<Variable> {
         Variable::real(HeadHalfWidth, "pantograph.head_half_width", 0.8).parameter().quantity(Q::Length).min(0.05).max(1.5).describe("Half the length of the pan-head across the track (EN 50367: 1600 mm head, 0.8 m): a contact point further out from the head's centre (contact.lateral) is a dewirement, the step ends with fmi2Discard"),
         Variable::real(BaseY, "pantograph.base_y", 0.0).input().quantity(Q::Length).min(-0.5).max(0.5).describe("Lateral displacement of the pantograph (the pan-head's centre) from the track centre line, positive to the left (from the vehicle)"),
         out(ContactLateral, "contact.lateral", Q::Length, "Lateral position of the contact point on the pan-head from its centre, positive to the left: the stagger of the contact wire (linear between its supports) less pantograph.base_y"),
+        Variable::real(ProbePosition, "probe.position", 0.0).parameter().quantity(Q::Length).min(0.0).describe("A fixed point of the contact wire, its distance along the catenary from the first support, whose uplift probe.uplift reports (the mid-span of a span, for the wave that the pantograph leaves there)"),
+        out(ProbeUplift, "probe.uplift", Q::Length, "Uplift of the contact wire at the fixed point probe.position, from its static position"),
     ];
     for k in 1..PANTOGRAPHS {
         v.extend(trailing_variables(k));
@@ -552,6 +556,8 @@ struct Run {
     head_ref: f64,
     /// Half length of the pan-head across the track [m].
     head_half_width: f64,
+    /// The fixed point whose uplift `probe.uplift` reports [m].
+    probe: f64,
     /// Contact point of the first pantograph along the line [m].
     x: f64,
     /// Largest integration step, `solver.step` [s].
@@ -575,6 +581,7 @@ impl Clone for Run {
             contact_stiffness: self.contact_stiffness,
             head_ref: self.head_ref,
             head_half_width: self.head_half_width,
+            probe: self.probe,
             x: self.x,
             max_step: self.max_step,
             rho_inf: self.rho_inf,
@@ -795,6 +802,10 @@ impl Run {
             ));
         }
         let head_half_width = values.real(V::HeadHalfWidth);
+        let probe = values.real(V::ProbePosition);
+        if !(0.0..=line.length()).contains(&probe) {
+            return Err(format!("probe.position {probe} m is not on the catenary (0 m to {} m)", line.length()));
+        }
         // The static uplift is the force with the head at the contact wire's mean
         // static height z_ref (the springs' preload): so the mean contact force over a
         // span tends to the uplift as the speed tends to 0, as for a real pantograph
@@ -825,7 +836,8 @@ impl Run {
         }
         let positions = catenary.support_positions();
         let supports = (catenary.evaluated_spans.start..=catenary.evaluated_spans.end).map(|i| (i, positions[i])).collect();
-        let run = Run { catenary, line, units, formulation, contact_stiffness, head_ref, head_half_width, x: x0, max_step: h, rho_inf, inputs, supports };
+        let run =
+            Run { catenary, line, units, formulation, contact_stiffness, head_ref, head_half_width, probe, x: x0, max_step: h, rho_inf, inputs, supports };
         Ok(run)
     }
 
@@ -1015,6 +1027,7 @@ impl Model for PantographCatenary {
 
     fn update_outputs(&self, values: &mut Values) {
         let Some(run) = self.run.as_ref() else { return };
+        values.set_real(V::ProbeUplift, run.line.uplift(run.probe));
         for (k, unit) in run.units.iter().enumerate() {
             let r = Refs::of(k);
             let x = run.x - unit.offset;
@@ -1148,6 +1161,7 @@ mod tests {
         assert!(err(&|v| v.set_real(V::Speed, -1.0)).contains("negative"));
         assert!(err(&|v| v.put(V::Formulation as u32, Value::String("XYZ".into()))).contains("ECF, CCF"));
         assert!(err(&|v| v.set_real(V::StartPosition, 1000.0)).contains("not on the catenary"));
+        assert!(err(&|v| v.set_real(V::ProbePosition, 1000.0)).contains("probe.position 1000 m is not on the catenary"));
     }
 
     /// The presets' shipped files give the presets; a bad file fails the
@@ -1496,6 +1510,26 @@ mod tests {
 
     /// The outputs follow the inputs only through the state (no direct feedthrough,
     /// as declared): setting new inputs changes no output before the next step.
+    /// `probe.uplift` is the uplift of the fixed point `probe.position`: under a
+    /// pantograph standing there, that under the contact point, and it moves.
+    #[test]
+    fn the_probe_reports_its_point_of_the_wire() {
+        let ctx = Context { resources: ".".into(), tolerance: None, start_time: 0.0, stop_time: None };
+        let mut v = two_spans();
+        v.set_real(V::Speed, 0.0);
+        v.set_real(V::StartPosition, 30.0);
+        v.set_real(V::ProbePosition, 30.0);
+        v.set_real(V::UpliftForce, 50.0);
+        let mut m = PantographCatenary::new();
+        m.initialize(&ctx, &mut v).unwrap();
+        for k in 0..20 {
+            assert_eq!(m.do_step(&ctx, &v, k as f64 * 2e-3, 2e-3), StepOutcome::Completed);
+            m.update_outputs(&mut v);
+            assert_eq!(v.real(V::ProbeUplift), v.real(V::Uplift), "step {k}");
+        }
+        assert!(v.real(V::ProbeUplift) > 1e-4, "{}", v.real(V::ProbeUplift));
+    }
+
     #[test]
     fn outputs_do_not_feed_through_the_inputs() {
         let ctx = Context { resources: ".".into(), tolerance: None, start_time: 0.0, stop_time: None };

@@ -19,9 +19,10 @@ Differences kept on purpose:
   spring, too fast (360 Hz) to move the wire measurably.
 * the axial anchoring: both pin the anchors; Exudyn's initial axial strain of each
   wire is found by the secant method until its anchor holds the design tension.
-* the FMU reports the contact wire's uplift at the contact point (not at a fixed
-  point), so both codes compare the uplift under the moving force over the time it
-  crosses the central span.
+* the uplift is compared twice: under the moving force while it crosses the central
+  span (the FMU's `contact_wire.uplift`), and at the fixed mid-span point of the
+  central span over the whole run (`probe.uplift` with `probe.position` there): the
+  wave that reaches it before the force, the force passing, and the wave it leaves.
 
 Needs exudyn (pinned in requirements.txt); skipped, with the reason, where it
 cannot be imported.
@@ -52,6 +53,7 @@ ELEMENT, STEP, G = 1.0, 2e-3, 9.80665  # standard gravity, as the engine
 SPEED, FORCE = 250 / 3.6, 120.0
 HEAD_MASS = 0.01
 CENTRAL = (2 * SPAN, 3 * SPAN)  # the central span, 120 m to 180 m
+MID = 0.5 * (CENTRAL[0] + CENTRAL[1])  # its mid-span
 
 
 def line() -> dict:
@@ -239,16 +241,17 @@ class ExudynLine:
         q = self.q_static
         return np.array([HEIGHT + q[self.mbs.GetNodeODE2Index(self.cw[i]) + 1] for i, _ in self.droppers])
 
-    def moving_force(self, end_time: float) -> tuple[np.ndarray, np.ndarray]:
-        """Uplift of the contact wire under the force, sampled every step."""
+    def moving_force(self, end_time: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """Uplift of the contact wire under the force and at MID, sampled every step."""
         mbs = self.mbs
         mbs.systemData.SetODE2Coordinates(self.q_static.tolist(), exu.ConfigurationType.Initial)
-        times, uplift, active = [], [], []
+        times, uplift, at_mid, active = [], [], [], []
 
         def pre_step(mbs, t):
             q = np.array(mbs.systemData.GetODE2Coordinates())
             times.append(t)
             uplift.append(self.height(q - self.q_static, SPEED * t))
+            at_mid.append(self.height(q - self.q_static, MID))
             # The force where it is at the end of the step, where the step's equations hold.
             i, xi, la = self.element(SPEED * (t + STEP))
             for load in active:
@@ -268,7 +271,21 @@ class ExudynLine:
         ti.newton.useModifiedNewton = True
         ti.reuseConstantMassMatrix = True
         mbs.SolveDynamic(self.settings)
-        return np.array(times), np.array(uplift)
+        return np.array(times), np.array(uplift), np.array(at_mid)
+
+
+@pytest.fixture(scope="module")
+def moving_force_runs(files, exudyn_line) -> dict:
+    """Both codes under the moving force, from the start to 5 m past the central span."""
+    end = (CENTRAL[1] + 5.0) / SPEED
+    fmu = fmu_dir() / "PantographCatenary.fmu"
+    assert fmu.is_file(), f"{fmu} is missing: build it with `cargo xtask fmu`"
+    res = fmpy.simulate_fmu(str(fmu), stop_time=end, output_interval=STEP, start_values={
+        "catenary.file": str(files["line"]), "pantograph.file": str(files["pantograph"]), "speed": SPEED,
+        "solver.step": STEP, "solver.rho_inf": 1.0, "contact.formulation": "ECF", "probe.position": MID},
+        output=["contact.position", "contact.force", "contact_wire.uplift", "probe.uplift"])
+    t_exu, u_exu, mid_exu = exudyn_line.moving_force(end)
+    return {"railfmu": res, "time": t_exu, "uplift": u_exu, "mid": mid_exu}
 
 
 @pytest.fixture(scope="module")
@@ -291,15 +308,8 @@ def test_static_sag_and_dropper_forces_agree(railfmu_statics, exudyn_line):
     assert np.abs(df).max() < 0.01
 
 
-def test_moving_force_uplift_agrees(files, exudyn_line):
-    end = (CENTRAL[1] + 5.0) / SPEED
-    fmu = fmu_dir() / "PantographCatenary.fmu"
-    assert fmu.is_file(), f"{fmu} is missing: build it with `cargo xtask fmu`"
-    res = fmpy.simulate_fmu(str(fmu), stop_time=end, output_interval=STEP, start_values={
-        "catenary.file": str(files["line"]), "pantograph.file": str(files["pantograph"]), "speed": SPEED,
-        "solver.step": STEP, "solver.rho_inf": 1.0, "contact.formulation": "ECF"},
-        output=["contact.position", "contact.force", "contact_wire.uplift"])
-    t_exu, u_exu = exudyn_line.moving_force(end)
+def test_moving_force_uplift_agrees(moving_force_runs):
+    res, t_exu, u_exu = moving_force_runs["railfmu"], moving_force_runs["time"], moving_force_runs["uplift"]
     inside = (res["contact.position"] >= CENTRAL[0]) & (res["contact.position"] <= CENTRAL[1])
     force = res["contact.force"][inside]
     print(f"\nrailfmu's contact force over the central span: mean {force.mean():.2f} N, std {force.std():.2f} N")
@@ -310,4 +320,20 @@ def test_moving_force_uplift_agrees(files, exudyn_line):
     diff = np.abs(ours - theirs).max()
     print(f"\nuplift under the force across the central span: peak railfmu {1e3 * peak:.2f} mm, "
           f"Exudyn {1e3 * np.abs(theirs).max():.2f} mm, largest difference {1e3 * diff:.3f} mm = {100 * diff / peak:.2f} % of the peak")
+    assert diff < 0.03 * peak
+
+
+def test_mid_span_uplift_over_time_agrees(moving_force_runs):
+    """The uplift of the central span's mid-span point over the whole run."""
+    res = moving_force_runs["railfmu"]
+    ours = res["probe.uplift"]
+    theirs = np.interp(res["time"], moving_force_runs["time"], moving_force_runs["mid"])
+    peak = np.abs(ours).max()
+    diff = np.abs(ours - theirs).max()
+    at = res["time"][np.argmax(np.abs(ours - theirs))]
+    print(f"\nuplift at the mid-span x = {MID:.0f} m over {res['time'][-1]:.2f} s: peak railfmu {1e3 * peak:.2f} mm, "
+          f"Exudyn {1e3 * np.abs(theirs).max():.2f} mm, largest difference {1e3 * diff:.3f} mm = {100 * diff / peak:.2f} % "
+          f"of the peak (at t = {at:.3f} s, the force at {SPEED * at:.1f} m)")
+    # The force passes the point: the peak is the uplift under 120 N there, not noise.
+    assert peak > 1e-3
     assert diff < 0.03 * peak
