@@ -1,4 +1,5 @@
-//! Step-throughput and memory benchmark for the packaged Wheelset and RailVehicle FMUs.
+//! Step-throughput and memory benchmark for the packaged Wheelset, RailVehicle and
+//! PantographCatenary FMUs.
 //!
 //! This harness (`harness = false`) loads the FMU's shared library directly with
 //! `dlopen` -- no Python, no FMI library in the loop -- and drives it exactly as a
@@ -235,6 +236,7 @@ struct Api {
     do_step: unsafe extern "C" fn(Fmi2Component, c_double, c_double, Fmi2Boolean) -> Fmi2Status,
     get_real: unsafe extern "C" fn(Fmi2Component, *const Fmi2ValueReference, usize, *mut c_double) -> Fmi2Status,
     set_real: unsafe extern "C" fn(Fmi2Component, *const Fmi2ValueReference, usize, *const c_double) -> Fmi2Status,
+    set_integer: unsafe extern "C" fn(Fmi2Component, *const Fmi2ValueReference, usize, *const std::ffi::c_int) -> Fmi2Status,
     set_string: unsafe extern "C" fn(Fmi2Component, *const Fmi2ValueReference, usize, *const *const c_char) -> Fmi2Status,
     get_version: Option<unsafe extern "C" fn() -> *const c_char>,
     get_types_platform: Option<unsafe extern "C" fn() -> *const c_char>,
@@ -308,6 +310,7 @@ impl Api {
             do_step: required!("fmi2DoStep"),
             get_real: required!("fmi2GetReal"),
             set_real: required!("fmi2SetReal"),
+            set_integer: required!("fmi2SetInteger"),
             set_string: required!("fmi2SetString"),
             get_version: optional!("fmi2GetVersion"),
             get_types_platform: optional!("fmi2GetTypesPlatform"),
@@ -363,12 +366,21 @@ impl<'a> Instance<'a> {
     }
 
     /// SetupExperiment, set parameters/inputs, Enter/ExitInitializationMode.
-    fn initialize(&mut self, tolerance: f64, sets: &[(&str, Fmi2ValueReference, f64)], strings: &[(&str, Fmi2ValueReference, &str)]) -> Result<(), String> {
+    fn initialize(
+        &mut self,
+        tolerance: f64,
+        sets: &[(&str, Fmi2ValueReference, f64)],
+        integers: &[(&str, Fmi2ValueReference, i32)],
+        strings: &[(&str, Fmi2ValueReference, &str)],
+    ) -> Result<(), String> {
         // SAFETY: live component.
         unsafe {
             check("fmi2SetupExperiment", (self.api.setup_experiment)(self.c, FMI2_TRUE, tolerance, 0.0, FMI2_FALSE, 0.0))?;
             for &(name, vr, v) in sets {
                 self.set_real(&format!("fmi2SetReal({name} = {v})"), vr, v)?;
+            }
+            for &(name, vr, v) in integers {
+                check(&format!("fmi2SetInteger({name} = {v})"), (self.api.set_integer)(self.c, &vr, 1, &v))?;
             }
             for &(name, vr, v) in strings {
                 let text = CString::new(v).map_err(|e| e.to_string())?;
@@ -571,6 +583,10 @@ struct Plan {
     memory_target_bytes: f64,
     default_seconds: f64,
     default_instances: usize,
+    /// The output read each step, and the unit and scale of its report columns.
+    observed: &'static str,
+    unit: &'static str,
+    scale: f64,
 }
 
 /// The scenarios and targets of the model named by `model_identifier`.
@@ -581,6 +597,7 @@ fn plan(model_identifier: &str) -> Plan {
         label,
         sets,
         strings,
+        integers: Vec::new(),
         io,
         target,
         tolerance,
@@ -600,6 +617,31 @@ fn plan(model_identifier: &str) -> Plan {
             memory_target_bytes: 20.0e6,
             default_seconds: 5.0,
             default_instances: 10,
+            observed: "wheelset[1].y",
+            unit: "mm",
+            scale: 1e3,
+        };
+    }
+    if model_identifier == "PantographCatenary" {
+        // Issue 11: the default preset at 300 km/h, one pantograph ≥ 10×, two ≥ 8×; the
+        // run ends before the line's end (4.5 s at 83.3 m/s: 375 m of the 600 m line).
+        let speed = ("speed", 300.0 / 3.6);
+        return Plan {
+            scenarios: vec![
+                sc("preset, 300 km/h", vec![], vec![speed], true, Some(10.0)),
+                sc("  bare step", vec![], vec![speed], false, Some(10.0)),
+                Scenario {
+                    integers: vec![("pantograph.count", 2)],
+                    // 200 m apart, the leading one starting at the trailing one's offset.
+                    ..sc("  two pantographs", vec![], vec![speed, ("pantograph[2].offset", 200.0), ("pantograph.start_position", 200.0)], true, Some(8.0))
+                },
+            ],
+            memory_target_bytes: 20.0e6,
+            default_seconds: 4.5,
+            default_instances: 10,
+            observed: "contact.force",
+            unit: "N",
+            scale: 1.0,
         };
     }
     Plan {
@@ -619,6 +661,9 @@ fn plan(model_identifier: &str) -> Plan {
         memory_target_bytes: 5.0e6,
         default_seconds: 60.0,
         default_instances: 100,
+        observed: "wheelset[1].y",
+        unit: "mm",
+        scale: 1e3,
     }
 }
 
@@ -632,6 +677,8 @@ struct Scenario {
     sets: Vec<(&'static str, f64)>,
     /// (variable, text) String parameters set before EnterInitializationMode.
     strings: Vec<(&'static str, &'static str)>,
+    /// (variable, value) Integer parameters set before EnterInitializationMode.
+    integers: Vec<(&'static str, i32)>,
     /// Master I/O each step (SetReal speed, GetReal y); `false` times bare fmi2DoStep.
     io: bool,
 }
@@ -654,9 +701,10 @@ fn run_once(
 ) -> Result<Run, String> {
     let sets: Vec<(&str, Fmi2ValueReference, f64)> = sc.sets.iter().map(|&(n, v)| (n, md.var(n).expect("checked by caller").vr, v)).collect();
     let strings: Vec<(&str, Fmi2ValueReference, &str)> = sc.strings.iter().map(|&(n, v)| (n, md.var(n).expect("checked by caller").vr, v)).collect();
+    let integers: Vec<(&str, Fmi2ValueReference, i32)> = sc.integers.iter().map(|&(n, v)| (n, md.var(n).expect("checked by caller").vr, v)).collect();
     let t0 = Instant::now();
     let mut inst = Instance::new(api, md, "wheelset_bench")?;
-    inst.initialize(sc.tolerance, &sets, &strings)?;
+    inst.initialize(sc.tolerance, &sets, &integers, &strings)?;
     let init_s = t0.elapsed().as_secs_f64();
 
     let steps = (sim_seconds / STEP).round() as u64;
@@ -681,7 +729,7 @@ fn run_once(
             }
             let s = if sc.io { get_real(c, &vr_y, 1, &mut y) } else { FMI2_OK };
             if s > FMI2_WARNING {
-                return Err(format!("fmi2GetReal(wheelset[1].y) at t = {t} s returned {}", status_name(s)));
+                return Err(format!("fmi2GetReal of the observed output at t = {t} s returned {}", status_name(s)));
             }
         }
         y_max_abs = y_max_abs.max(black_box(y).abs());
@@ -689,11 +737,11 @@ fn run_once(
     let wall_s = t0.elapsed().as_secs_f64();
     if !sc.io {
         // SAFETY: as above.
-        check("fmi2GetReal(wheelset[1].y)", unsafe { get_real(c, &vr_y, 1, &mut y) })?;
+        check("fmi2GetReal of the observed output", unsafe { get_real(c, &vr_y, 1, &mut y) })?;
         y_max_abs = y.abs();
     }
     if !y.is_finite() {
-        return Err(format!("wheelset[1].y is {y} at the end of the run"));
+        return Err(format!("the observed output is {y} at the end of the run"));
     }
     Ok(Run { wall_s, init_s, steps, y_final: y, y_max_abs })
 }
@@ -718,7 +766,7 @@ fn measure_memory(api: &Api, md: &ModelDescription, n: usize, tolerance: f64) ->
     let mut instances = Vec::with_capacity(n);
     for i in 0..n {
         let mut inst = Instance::new(api, md, &format!("wheelset_{i}"))?;
-        inst.initialize(tolerance, &[], &[])?;
+        inst.initialize(tolerance, &[], &[], &[])?;
         // SAFETY: live, initialized component.
         check("fmi2DoStep", unsafe { (api.do_step)(inst.c, 0.0, STEP, FMI2_TRUE) })?;
         instances.push(inst);
@@ -777,7 +825,7 @@ fn bench() -> Result<(), String> {
     unpack(&fmu, &dir.0)?;
     let xml = std::fs::read_to_string(dir.0.join("modelDescription.xml")).map_err(|e| format!("read modelDescription.xml: {e}"))?;
     let md = parse_model_description(&xml, &dir.0.join("resources"))?;
-    let Plan { scenarios: mut planned, memory_target_bytes, default_seconds, default_instances } = plan(&md.model_identifier);
+    let Plan { scenarios: mut planned, memory_target_bytes, default_seconds, default_instances, observed, unit, scale } = plan(&md.model_identifier);
     let sim_seconds: f64 = env_parse("RAILFMU_BENCH_SECONDS", default_seconds);
     let repeats: usize = env_parse("RAILFMU_BENCH_REPEATS", 3usize).max(1);
     let n_inst: usize = env_parse("RAILFMU_BENCH_INSTANCES", default_instances).max(1);
@@ -787,7 +835,7 @@ fn bench() -> Result<(), String> {
     let so = dir.0.join("binaries/linux64").join(format!("{}.so", md.model_identifier));
     let so_size = std::fs::metadata(&so).map(|m| m.len()).unwrap_or(0);
 
-    let var_y = md.var("wheelset[1].y").ok_or("no variable `wheelset[1].y` in modelDescription.xml")?;
+    let var_y = md.var(observed).ok_or(format!("no variable `{observed}` in modelDescription.xml"))?;
     let vr_y = var_y.vr;
     let var_speed = md.var("speed");
     let default_speed = var_speed.and_then(|v| v.start.as_deref()?.parse::<f64>().ok());
@@ -812,14 +860,14 @@ fn bench() -> Result<(), String> {
     println!("  guid           {}", md.guid);
     println!("  resources      {}", md.resource_uri);
     println!(
-        "  variables      {} (wheelset[1].y vr={}, speed {}, init.y {})",
+        "  variables      {} ({observed} vr={}, speed {}, init.y {})",
         md.variables.len(),
         vr_y,
         var_speed.map_or("absent".to_string(), |v| format!("vr={} {} start={}", v.vr, v.causality, v.start.as_deref().unwrap_or("-"))),
         md.var("init.y").map_or("absent".to_string(), |v| format!("vr={} {} start={}", v.vr, v.causality, v.start.as_deref().unwrap_or("-"))),
     );
     println!("  run            {sim_seconds} s simulated per run, communication step {} ms, {repeats} runs per scenario", STEP * 1e3);
-    println!("  loop           fmi2SetReal(speed) + fmi2DoStep(t, 1 ms) + fmi2GetReal(wheelset[1].y) per step");
+    println!("  loop           fmi2SetReal(speed) + fmi2DoStep(t, 1 ms) + fmi2GetReal({observed}) per step");
     println!("                 (\"bare step\": fmi2DoStep only; its max |y| column is the final |y|)");
     println!();
 
@@ -846,7 +894,15 @@ fn bench() -> Result<(), String> {
     }
     let mut rows = Vec::new();
     for sc in &scenarios {
-        if let Some(missing) = sc.sets.iter().map(|(n, _)| n).chain(sc.strings.iter().map(|(n, _)| n)).find(|n| md.var(n).is_none()).map(|n| (*n, 0.0)) {
+        if let Some(missing) = sc
+            .sets
+            .iter()
+            .map(|(n, _)| n)
+            .chain(sc.strings.iter().map(|(n, _)| n))
+            .chain(sc.integers.iter().map(|(n, _)| n))
+            .find(|n| md.var(n).is_none())
+            .map(|n| (*n, 0.0))
+        {
             rows.push(Row { label: sc.label, target: sc.target, result: Err(format!("variable `{}` not in modelDescription.xml", missing.0)), skipped: true });
             continue;
         }
@@ -882,7 +938,18 @@ fn bench() -> Result<(), String> {
     );
     println!(
         "{:<24} {:>8} {:>9} {:>9} {:>10} {:>10} {:>9} {:>9} {:>8} {:>11} {:>11} {:>7}",
-        "", "", "[s]", "[s]", "", "", "best", "med", "[ms]", "[mm]", "[mm]", "RTF"
+        "",
+        "",
+        "[s]",
+        "[s]",
+        "",
+        "",
+        "best",
+        "med",
+        "[ms]",
+        format!("[{unit}]"),
+        format!("[{unit}]"),
+        "RTF"
     );
     let mut all_rtf_ok = true;
     let mut any_failed = false;
@@ -906,8 +973,8 @@ fn bench() -> Result<(), String> {
                     wall_best / steps * 1e6,
                     wall_med / steps * 1e6,
                     median(&mut inits) * 1e3,
-                    last.y_final * 1e3,
-                    last.y_max_abs * 1e3,
+                    last.y_final * scale,
+                    last.y_max_abs * scale,
                     row.target.map_or("-".to_string(), |t| format!("{t:.0}")),
                 );
                 all_rtf_ok &= row.target.is_none_or(|t| *med >= t);

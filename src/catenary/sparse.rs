@@ -16,16 +16,27 @@ use faer::MatMut;
 pub struct Assembly {
     pub n: usize,
     entries: Vec<Triplet<usize, usize, f64>>,
+    /// Whether entries that are exactly zero stay in the pattern (see
+    /// [`Self::keeping_zeros`]).
+    keep_zeros: bool,
 }
 
 impl Assembly {
     pub fn new(n: usize) -> Self {
-        Assembly { n, entries: Vec::new() }
+        Assembly { n, entries: Vec::new(), keep_zeros: false }
+    }
+
+    /// An assembly whose pattern holds every entry added, zeros included: the matrices
+    /// of an iteration then share one pattern even where some entries vanish at its
+    /// start (a straight wire's cross-coupling terms), so that the symbolic LU
+    /// analysis is made once ([`Matrix::lu_reusing`]) rather than at each pattern change.
+    pub fn keeping_zeros(n: usize) -> Self {
+        Assembly { n, entries: Vec::new(), keep_zeros: true }
     }
 
     #[inline]
     pub fn add(&mut self, row: usize, col: usize, v: f64) {
-        if v != 0.0 {
+        if v != 0.0 || self.keep_zeros {
             self.entries.push(Triplet::new(row, col, v));
         }
     }

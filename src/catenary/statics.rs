@@ -80,7 +80,7 @@ fn solve_reusing(mesh: &Mesh, q0: &[f64], extra: &[f64], constraints: &[Constrai
         }
         let mut fi = vec![0.0; n];
         free.add_internal_force(&q, &mut fi);
-        let mut a = Assembly::new(n + m);
+        let mut a = Assembly::keeping_zeros(n + m);
         free.assemble_structure_tangent(&q, &mut a);
         free.assemble_dropper_tangent(&q, false, &mut a);
         let mut rhs = vec![0.0; n + m];
