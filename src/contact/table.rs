@@ -215,21 +215,12 @@ fn quintic(v: [f64; 2], d: [f64; 2], c: [f64; 2], t: f64, h: f64) -> (f64, f64, 
     (value, slope / h, curvature / (h * h))
 }
 
-/// Values of the Hermite cubics of one interval at t ∈ [0, 1], and the slopes of the
-/// first `slopes` of them (the others are not needed).
-fn hermite<const N: usize>(v0: &[f64; N], v1: &[f64; N], d0: &[f64; N], d1: &[f64; N], t: f64, h: f64, slopes: usize) -> ([f64; N], [f64; N]) {
+/// Values of the Hermite cubics of one interval at t ∈ [0, 1] (z and roll, whose
+/// slopes are needed, take [`quintic`] instead).
+fn hermite<const N: usize>(v0: &[f64; N], v1: &[f64; N], d0: &[f64; N], d1: &[f64; N], t: f64, h: f64) -> [f64; N] {
     let (t2, t3) = (t * t, t * t * t);
     let (h00, h10, h01, h11) = (2.0 * t3 - 3.0 * t2 + 1.0, (t3 - 2.0 * t2 + t) * h, -2.0 * t3 + 3.0 * t2, (t3 - t2) * h);
-    let (g00, g10, g01, g11) = ((6.0 * t2 - 6.0 * t) / h, 3.0 * t2 - 4.0 * t + 1.0, (-6.0 * t2 + 6.0 * t) / h, 3.0 * t2 - 2.0 * t);
-    let mut value = [0.0; N];
-    let mut slope = [0.0; N];
-    for k in 0..N {
-        value[k] = h00 * v0[k] + h10 * d0[k] + h01 * v1[k] + h11 * d1[k];
-    }
-    for k in 0..slopes.min(N) {
-        slope[k] = g00 * v0[k] + g01 * v1[k] + g10 * d0[k] + g11 * d1[k];
-    }
-    (value, slope)
+    std::array::from_fn(|k| h00 * v0[k] + h10 * d0[k] + h01 * v1[k] + h11 * d1[k])
 }
 
 /// An interpolated row of the table.
@@ -395,8 +386,8 @@ impl ContactTable {
         let f = (y - self.y0) / self.step;
         let i = (f.floor() as usize).min(self.rows.len() - 2);
         let t = f - i as f64;
-        let (mut c, _) = hermite(&self.values[i], &self.values[i + 1], &self.slopes[i], &self.slopes[i + 1], t, self.step, 0);
-        let (u, _) = hermite(&self.unit[i], &self.unit[i + 1], &self.unit_slopes[i], &self.unit_slopes[i + 1], t, self.step, 0);
+        let mut c = hermite(&self.values[i], &self.values[i + 1], &self.slopes[i], &self.slopes[i + 1], t, self.step);
+        let u = hermite(&self.unit[i], &self.unit[i + 1], &self.unit_slopes[i], &self.unit_slopes[i + 1], t, self.step);
         // z and roll (columns 0 and 1): the quintic, with its slope and second derivative.
         let pose = [0, 1].map(|k| {
             let (v, s) = (&self.values, &self.slopes);
